@@ -247,7 +247,10 @@ static int l_profile(lua_State *L)
 {
   double err = 0.0;
   hd_profile *pr = push_profile_box(L);
-  build_track(L, 1, pr, &err);
+  /* the track again above the box: build_track sets the top to its
+     index, which would drop the box (and let the collector free pr) */
+  lua_pushvalue(L, 1);
+  build_track(L, lua_gettop(L), pr, &err);
   push_pieces(L, pr);
   lua_pushnumber(L, err);
   return 2;
