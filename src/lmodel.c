@@ -140,6 +140,23 @@ static int l_builtin_models(lua_State *L)
   return 1;
 }
 
+/* The name dlopen gets for descriptor fd: /proc/self/fd/N, spelled
+   differently for every load of the process.  glibc returns an object
+   already loaded under the same name without opening the file again, and
+   a descriptor's number is reused once closed: a second model loaded
+   through the same number would get the first one's code.  The k-th load
+   walks the bits of k as "fd/../" (1) or "./" (0) before fd/N, so no two
+   names are equal and each resolves to the same descriptor. */
+static void fd_path(char *path, size_t size, int fd)
+{
+  static unsigned long loads;
+  unsigned long k = ++loads;
+  size_t n = (size_t)snprintf(path, size, "/proc/self/");
+  for (; k != 0 && n + 32 < size; k >>= 1)
+    n += (size_t)snprintf(path + n, size - n, "%s", (k & 1) ? "fd/../" : "./");
+  snprintf(path + n, size - n, "fd/%d", fd);
+}
+
 /* sim.load_shared(dir, name, digest) -> model | nil, message: a compiled
    model from the cache, checked before anything of it runs: the file is
    opened beneath the cache's directory handle without following a link,
@@ -187,8 +204,8 @@ static int l_load_shared(lua_State *L)
     lua_pushfstring(L, "%s: its contents are not those recorded when it was compiled", name);
     return 2;
   }
-  char path[64];
-  snprintf(path, sizeof path, "/proc/self/fd/%d", fd);
+  char path[512];
+  fd_path(path, sizeof path, fd);
   lmodel *m = push_model(L, NULL);
   m->dl = dlopen(path, RTLD_NOW | RTLD_LOCAL);
   close(fd);

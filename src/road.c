@@ -64,6 +64,15 @@ void hd_profile_init(hd_profile *pr)
 {
   pr->n = pr->cap = 0;
   pr->pieces = NULL;
+  pr->soft = 0;
+}
+
+int hd_profile_soft_join(const hd_profile *pr, size_t k)
+{
+  if (!pr->soft || k == 0 || k >= pr->n)
+    return 0;
+  const hd_piece *a = &pr->pieces[k - 1], *b = &pr->pieces[k];
+  return a->kind == HD_PIECE_CUBIC && b->kind == HD_PIECE_CUBIC && a->c[2] == b->c[0] && a->c[3] == b->c[1];
 }
 
 void hd_profile_free(hd_profile *pr)
@@ -213,18 +222,27 @@ hd_status hd_profile_thesis_circular(hd_profile *pr, int n, double r, double R, 
 void hd_road_init(hd_road *r)
 {
   memset(r, 0, sizeof *r);
-  hd_profile_init(&r->track[0]);
-  hd_profile_init(&r->track[1]);
+  for (int k = 0; k < 2; k++) {
+    hd_profile_init(&r->track[k]);
+    hd_profile_init(&r->slope[k]);
+  }
 }
 
 void hd_road_free(hd_road *r)
 {
-  hd_profile_free(&r->track[0]);
-  hd_profile_free(&r->track[1]);
-  for (size_t j = 0; j < r->n_inputs; j++)
+  for (int k = 0; k < 2; k++) {
+    hd_profile_free(&r->track[k]);
+    hd_profile_free(&r->slope[k]);
+  }
+  for (size_t j = 0; j < r->n_inputs; j++) {
     hd_profile_free(&r->inputs[j]);
+    if (r->input_slopes != NULL)
+      hd_profile_free(&r->input_slopes[j]);
+  }
   free(r->inputs);
+  free(r->input_slopes);
   r->inputs = NULL;
+  r->input_slopes = NULL;
   r->n_inputs = 0;
 }
 
@@ -248,10 +266,15 @@ double hd_road_align(hd_road *r)
   }
   if (origin == HUGE_VAL)
     origin = 0.0;
-  hd_profile_shift(&r->track[0], -origin);
-  hd_profile_shift(&r->track[1], -origin);
-  for (size_t j = 0; j < r->n_inputs; j++)
+  for (int k = 0; k < 2; k++) {
+    hd_profile_shift(&r->track[k], -origin);
+    hd_profile_shift(&r->slope[k], -origin);
+  }
+  for (size_t j = 0; j < r->n_inputs; j++) {
     hd_profile_shift(&r->inputs[j], -origin);
+    if (r->input_slopes != NULL)
+      hd_profile_shift(&r->input_slopes[j], -origin);
+  }
   r->x_origin = origin;
   return origin;
 }
@@ -265,4 +288,16 @@ double hd_road_length(const hd_road *r)
       len = pr->pieces[pr->n - 1].s1;
   }
   return len;
+}
+
+void hd_road_slope(const hd_road *r, int k, double s, double *slope, double *dslope)
+{
+  double z, dz, ddz;
+  if (r->slope[k].n > 0) {
+    hd_profile_eval(&r->slope[k], s, slope, dslope, &ddz);
+    return;
+  }
+  hd_profile_eval(&r->track[k], s, &z, &dz, &ddz);
+  *slope = dz;
+  *dslope = ddz;
 }

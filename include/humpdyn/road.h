@@ -38,6 +38,10 @@ typedef struct hd_profile {
   size_t n;          /* pieces, contiguous: pieces[k].s1 == pieces[k+1].s0 */
   size_t cap;
   hd_piece *pieces;  /* z = 0 before pieces[0].s0 and after pieces[n-1].s1 */
+  int soft;          /* 1: where two cubic pieces meet with the same value and
+                        slope (a node of a fitted function, tandem.h) the join is
+                        not a breakpoint: the simulator reads the profile by
+                        position across it; 0 (default): every join is one */
 } hd_profile;
 
 /* Value, slope and curvature of a piece at s (s is clamped to the piece,
@@ -50,6 +54,11 @@ void hd_profile_free(hd_profile *pr);
 hd_status hd_profile_push(hd_profile *pr, const hd_piece *p);
 /* Move every piece by d along s. */
 void hd_profile_shift(hd_profile *pr, double d);
+
+/* The join before piece k (0 < k < n) of a soft profile is smooth: both
+   pieces cubic, the same value and slope there (exactly, as the fitted
+   profiles of tandem.h make them). */
+int hd_profile_soft_join(const hd_profile *pr, size_t k);
 
 /* Index of the piece that holds s, with the boundary rule of the thesis's
    Appendix C: before the first piece (s < s0 of piece 0) and after the
@@ -84,24 +93,32 @@ hd_status hd_profile_thesis_circular(hd_profile *pr, int n, double r, double R, 
    n_inputs must be the model's number of inputs. */
 typedef struct hd_road {
   hd_profile track[2];     /* 0: right track (inputs with y < 0), 1: left (y >= 0) */
+  hd_profile slope[2];     /* each track's effective slope (an enveloping tyre's, tandem.h);
+                              no pieces: the slope is d(track)/ds */
   double track_offset[2];  /* distance added before each track's profile starts */
   double x_origin;         /* front wheel centre position (m, x = 0 at the first obstacle's
                               leading foot) when the profile's s = 0 passes under it */
   size_t n_inputs;         /* 0, or the number of inputs of the model it was built for */
   hd_profile *inputs;      /* per input, when n_inputs > 0 (owned by the road) */
+  hd_profile *input_slopes; /* per input beside inputs: its effective slope (an enveloping
+                              tyre's); no pieces: the slope is d(inputs[j])/ds */
 } hd_road;
 
 void hd_road_init(hd_road *r);
 void hd_road_free(hd_road *r);
 
 /* Put s = 0 where the first wheel input of either track (or of any
-   per-input profile) leaves zero: all move back by the earliest of their
-   first pieces' starts, which becomes x_origin (0 for a road without
-   pieces) and is returned. */
+   per-input profile) leaves zero: all (and their slopes) move back by the
+   earliest of their first pieces' starts, which becomes x_origin (0 for a
+   road without pieces) and is returned. */
 double hd_road_align(hd_road *r);
 
 /* The distance the wheel inputs cover from s = 0: the largest end of the
    tracks' and per-input profiles' last pieces (0 without pieces). */
 double hd_road_length(const hd_road *r);
+
+/* Track k's effective slope and its derivative at s: the slope profile's,
+   or d/ds and d2/ds2 of the track where it has none. */
+void hd_road_slope(const hd_road *r, int k, double s, double *slope, double *dslope);
 
 #endif

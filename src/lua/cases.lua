@@ -35,9 +35,13 @@ M.OPTIONS = {
   { name = "--road", kind = "text", arg = "EXPR", required = road.NEEDS_EXPRESSION,
     descr = "the road, a road expression: circular{n=2, height=0.1, gap_ratio=1, tire_radius=0.381}, ..." },
   { name = "--input", kind = "choice", choices = road.INPUTS, default = "thesis",
-    descr = "wheel input model: Appendix C's, the surface, or a rigid tyre's envelope" },
+    descr = "wheel input model: Appendix C's, the surface, a rigid tyre's envelope, an enveloping tyre's tandem cams, or the footprint average" },
   { name = "--tire-radius", kind = "positive", arg = "R", unit = "m", what = " of metres",
-    default_text = "the road's tire_radius", descr = "tyre radius of the envelope input" },
+    default_text = "the road's tire_radius", descr = "tyre radius of the envelope input (and of the tandem's default cams)" },
+  { name = "--tyre", kind = "text", arg = "FILE.tir", default_text = "the default ratios (docs/tyres.md)",
+    descr = "a TNO / MF-Tyre property file: the cams, tandem base and contact length of --input tandem|footprint" },
+  { name = "--cam", kind = "set", arg = "NAME=VALUE",
+    descr = "an enveloping tyre parameter: a_e, b_e (m), c_e, l_s (m), cams, contact_length (m)" },
   { name = "--tire-width", kind = "nonnegative", arg = "W", unit = "m", what = " of metres",
     default_text = "0 (a line contact)",
     descr = "tyre tread width: on a road varying across the lane (cushion{}) an input reads the mean over it" },
@@ -115,6 +119,18 @@ function M.from_options(opts, model)
   spec.road_desc = road.parse(opts["--road"])
   spec.input = opts["--input"]
   spec.tire_radius = opts["--tire-radius"]
+  local cam = opts["--cam"] or {}
+  if not road.ENVELOPING[spec.input] and (opts["--tyre"] or next(cam)) then
+    die("%s applies to the enveloping inputs (--input tandem or footprint), not --input %s",
+      opts["--tyre"] and "--tyre" or "--cam", spec.input)
+  end
+  if road.ENVELOPING[spec.input] then
+    local tyre = require "hd.tyre"
+    M.check_tyres(model, spec.input)
+    spec.tyre_file = opts["--tyre"] and tyre.read(opts["--tyre"], require("gen.sandbox").read_file) or nil
+    spec.tyre = tyre.resolve { file = spec.tyre_file, radius = spec.tire_radius or spec.road_desc.tire_radius, cam = cam,
+                               what = "--cam" }
+  end
   spec.tire_width = opts["--tire-width"]
   spec.window = opts["--window"]
   if type(spec.window) == "number" then spec.window, spec.window_s = "fixed", spec.window end
@@ -132,6 +148,18 @@ end
 -- simulate and sweep parse them (benchmarks, tests).
 function M.from_args(args, model)
   return M.from_options(require("hd.options").parse({ name = "case", options = M.OPTIONS }, args), model)
+end
+
+-- An enveloping input needs tyres: elements that reach a road input.
+function M.check_tyres(model, input)
+  for _, el in ipairs(model.elements) do
+    for _, pt in ipairs({ el.top, el.bottom }) do
+      local p = pt and model.points and model.points[pt]
+      if p and p.kind == "input" then return end
+    end
+  end
+  die("--input %s: model %s has no tyres (no element reaches a road input), so no tyre envelops the road",
+    input, model.name)
 end
 
 -- The model handle for a spec (generated code or the matrix engine).
@@ -209,6 +237,35 @@ function M.channels(spec, names, weighting)
   return list
 end
 
+-- The seat of the multi-axis evaluation (ISO 2631-1 x, y, z at the seat
+-- surface): the outputs the model gives the roles driver_x and driver_y
+-- (the seat's fore-aft and lateral accelerations) and floor (the
+-- vertical acceleration of the floor under the seat), with the driver's
+-- vertical output z; nil when the model declares neither x nor y.
+function M.seat_outputs(model, driver)
+  local roles = model.roles or {}
+  if not driver or not (roles.driver_x or roles.driver_y) then return nil end
+  return { x = roles.driver_x, y = roles.driver_y, z = driver, floor = roles.floor }
+end
+
+-- The channels of a seat (x and y through Wd, z and the floor through Wk,
+-- each with its quadratures), to follow `base` channels already in a
+-- case's list; and the seat entry of sim.run (their 1-based numbers).
+M.SEAT_AXES = { "x", "y", "z", "floor" }
+function M.seat_channels(spec, seat, base)
+  local list, entry = {}, {}
+  for _, axis in ipairs(M.SEAT_AXES) do
+    local name = seat[axis]
+    if name then
+      list[#list + 1] = { output = M.output_index(spec.model, name), coef = M.accel_coefficients(spec.model, spec.values, name),
+                          filter = (axis == "x" or axis == "y") and "Wd" or "Wk", quadratures = true,
+                          name = name .. "/" .. axis }
+      entry[axis] = base + #list
+    end
+  end
+  return list, entry
+end
+
 -- The index, in a list of M.channels, of output q's channel of a source
 -- ("weighted" or "lumbar", as the catalogue names them).
 function M.channel_of(q, source)
@@ -229,7 +286,7 @@ function M.case(c)
   for k, name in ipairs(c.outputs or {}) do metrics[k] = M.output_index(c.model, name) end
   return { road = c.road, params = c.params, speed = v, t_end = T, n_samples = n, metrics = metrics,
            scale = c.units == "g" and 1 / M.GRAVITY or 1.0, channels = c.channels, series = c.series,
-           keep_state = c.series }
+           keep_state = c.series, seats = c.seats }
 end
 
 -- The units of a case's own columns (not metrics): the speed, the road
@@ -251,13 +308,14 @@ function M.column_units(cols, entries, units)
 end
 
 -- Run the spec at the given speeds (km/h).  opts: metrics = {output names},
--- series = bool, channels = (from M.channels).  Returns the C results with
--- .speed_kmh, .t_end (the window), .t_reach and .t_leave (when the last
--- axle reaches the first obstacle and leaves the last), and the road.
+-- series = bool, channels = (from M.channels), seats = (entries of
+-- M.seat_channels).  Returns the C results with .speed_kmh, .t_end (the
+-- window), .t_reach and .t_leave (when the last axle reaches the first
+-- obstacle and leaves the last), and the road.
 function M.run(spec, speeds_kmh, opts)
   opts = opts or {}
   local handle, params = M.handle(spec)
-  local build = { tire_radius = spec.tire_radius }
+  local build = { tire_radius = spec.tire_radius, tyre = spec.tyre }
   if road.lateral(spec.road_desc) then -- built for this model's inputs
     build.input_y, build.tire_width = road.input_lateral(spec.model, spec.values), spec.tire_width
   end
@@ -266,7 +324,8 @@ function M.run(spec, speeds_kmh, opts)
   for i, kmh in ipairs(speeds_kmh) do
     cases[i] = M.case { model = spec.model, values = spec.values, params = params, road = croad, speed_kmh = kmh,
                         window = spec.window, window_s = spec.window_s, rate = spec.rate, settle = spec.settle,
-                        units = spec.units, outputs = opts.metrics, channels = opts.channels, series = opts.series }
+                        units = spec.units, outputs = opts.metrics, channels = opts.channels, series = opts.series,
+                        seats = opts.seats }
   end
   local results, sig = sim.run { model = handle, cases = cases, solver = spec.solver, threads = spec.threads,
                                  progress = #cases > 1 and sys.isatty(2) }

@@ -218,6 +218,8 @@ local function note(spec)
   if n then io.stderr:write("humpdyn: note: ", n, "\n") end
   n = road.radius_note(spec.road_desc, spec.input, spec.tire_radius)
   if n then io.stderr:write("humpdyn: note: ", n, "\n") end
+  local t = spec.tyre and require("hd.tyre").note(spec.tyre_file, spec.road_desc)
+  if t then io.stderr:write("humpdyn: note: ", t, "\n") end
 end
 
 -- A note when a window ends before the last axle has left the last
@@ -304,6 +306,11 @@ end
 
 -- The value of a sweep column in a result.
 local function sweep_value(r, present, c)
+  if c.source == "seat" then
+    local v = (r.seats or {})[1] or {}
+    if c.from then return require("hd.metrics").class(c.key, v[c.from]) end
+    return v[c.key]
+  end
   local q = present[c.who]
   if not q then return nil end
   if c.source == "output" then return (r.metrics[q] or {})[c.key] end
@@ -320,13 +327,31 @@ end
 -- of failed cases and whether one failed on bad input.  present: who
 -- ("driver", "body") -> the index of its output (role_outputs) in the
 -- run's metrics and channels.
-local function metric_table(model, spec, results, present, weighting, stats)
+-- The seat of the multi-axis evaluation (standards, and a model that
+-- declares the seat's fore-aft or lateral acceleration: roles driver_x,
+-- driver_y): its channels appended to chans; returns the seat and the
+-- seats of sim.run (nil, nil without).
+local function seat_of(model, spec, roles, present, chans)
+  local cases = require "hd.cases"
+  local seat = spec.units == "si" and present.driver and chans and cases.seat_outputs(model, roles.driver) or nil
+  if not seat then return nil, nil end
+  local extra, entry = cases.seat_channels(spec, seat, #chans)
+  for _, c in ipairs(extra) do chans[#chans + 1] = c end
+  return seat, { entry }
+end
+
+local function metric_table(model, spec, results, present, weighting, stats, seat)
   local cases = require "hd.cases"
   local metrics = require "hd.metrics"
   local standards = spec.units == "si"
   local header = { "speed_kmh" }
   local entries = {} -- metric column -> catalogue entry
   local cols = sweep_columns(present, standards, weighting)
+  if seat then -- the multi-axis evaluation at the driver's seat
+    for _, e in ipairs(metrics.of_source("seat")) do
+      cols[#cols + 1] = { col = metrics.column(e.key, "driver"), who = "driver", key = e.key, source = "seat", from = e.from }
+    end
+  end
   for _, c in ipairs(cols) do
     header[#header + 1] = c.col
     entries[c.col] = metrics.entry(c.key)
@@ -426,20 +451,21 @@ command {
     local wnames = spec.units == "si" and names or {}
     local weighting = opts["--weighting"]
     local chans = #wnames > 0 and cases.channels(spec, wnames, weighting) or nil
-    local results = cases.run(spec, { kmh }, { series = true, channels = chans, metrics = names })
+    local seat, seats = seat_of(model, spec, roles, present, chans)
+    local results = cases.run(spec, { kmh }, { series = true, channels = chans, metrics = names, seats = seats })
     local r = results[1]
     if r.status ~= status.OK then
       status.raise(r.status, "case %s at %g km/h: %s", model.name, kmh, r.message)
     end
     window_note(results)
-    local mheader, mrows, munits = metric_table(model, spec, results, present, weighting)
+    local mheader, mrows, munits = metric_table(model, spec, results, present, weighting, nil, seat)
     metric_summary(model, spec, r, present, mheader, mrows[1], munits)
     if opts["--metrics"] then M.emit(require("hd.csv").format(mheader, mrows), opts["--metrics"], "--metrics") end
     local header = { "t_s" }
     local units = { t_s = "s" }
-    for _, inp in ipairs(model.inputs) do
-      header[#header + 1] = inp.name .. "_m"
-      units[header[#header]] = "m"
+    for _, inp in ipairs(model.inputs) do -- heights in m, effective slopes in m/m
+      header[#header + 1] = inp.name .. (inp.kind == "slope" and "" or "_m")
+      units[header[#header]] = inp.kind == "slope" and "1" or "m"
     end
     for _, c in ipairs(model.coords) do
       header[#header + 1] = c.name .. "_" .. (c.unit == "rad" and "rad" or "m")
@@ -515,8 +541,12 @@ command {
     -- ISO 2631-5 spinal doses): channels integrated with the model
     local weighting = opts["--weighting"]
     local chans = spec.units == "si" and cases.channels(spec, names, weighting) or nil
-    local results = cases.run(spec, speeds, { metrics = names, channels = chans })
-    local header, rows, units, failed, bad_input = metric_table(model, spec, results, present, weighting, opts["--stats"])
+    -- a model that declares the seat's fore-aft or lateral acceleration
+    -- gets the multi-axis evaluation at the seat
+    local seat, seats = seat_of(model, spec, roles, present, chans)
+    local results = cases.run(spec, speeds, { metrics = names, channels = chans, seats = seats })
+    local header, rows, units, failed, bad_input = metric_table(model, spec, results, present, weighting, opts["--stats"],
+      seat)
     for _, r in ipairs(results) do
       if r.status ~= status.OK then
         io.stderr:write(string.format("humpdyn: case %s at %g km/h failed: %s\n", model.name, r.speed_kmh, r.message))
@@ -558,7 +588,7 @@ command {
 
 command {
   name = "profile",
-  usage = "humpdyn profile --road EXPR --speed KMH [--model MODEL [--set NAME=VALUE]... [--tire-width W]] [--input thesis|point|envelope] [--tire-radius R] [--window thesis|passage|SECONDS] [--rate HZ] [--wheelbase M] [--csv FILE] [--svg FILE]",
+  usage = "humpdyn profile --road EXPR --speed KMH [--model MODEL [--set NAME=VALUE]... [--tire-width W]] [--input thesis|point|envelope|tandem|footprint] [--tire-radius R] [--tyre FILE.tir] [--cam NAME=VALUE]... [--slope] [--window thesis|passage|SECONDS] [--rate HZ] [--wheelbase M] [--csv FILE] [--svg FILE]",
   summary = "the wheel inputs of a road against time and position, front and rear (or every input of a model)",
   options = { C["--road"], C["--input"], opt { name = "--speed", kind = "speeds", arg = "KMH", unit = "km/h", required = true,
       descr = "the speed" }, C["--window"], C["--rate"], C["--settle"],
@@ -569,7 +599,10 @@ command {
       descr = "every road input of this model, where its contact point is (on a road varying across the lane: " ..
         "the band under each input)" },
     { name = "--set", kind = "set", arg = "NAME=VALUE", descr = "a parameter of the --model" },
-    C["--tire-width"], C["--csv"], C["--tire-radius"], O.svg, O.png, O.budget, O.max_dof },
+    C["--tire-width"], C["--csv"], C["--tire-radius"], C["--tyre"], C["--cam"],
+    { name = "--slope", kind = "flag",
+      descr = "also the effective slope of each track's input (the tandem's; else the input's d/ds)" },
+    O.svg, O.png, O.budget, O.max_dof },
   run = function(opts)
     local road = require "hd.road"
     local desc = road.parse(opts["--road"])
@@ -594,13 +627,26 @@ command {
     if n_note then io.stderr:write("humpdyn: note: ", n_note, "\n") end
     n_note = road.radius_note(desc, input, opts["--tire-radius"])
     if n_note then io.stderr:write("humpdyn: note: ", n_note, "\n") end
+    local tyre_spec
+    local cam = opts["--cam"] or {}
+    if not road.ENVELOPING[input] and (opts["--tyre"] or next(cam)) then
+      die("profile: %s applies to --input tandem or footprint", opts["--tyre"] and "--tyre" or "--cam")
+    end
+    if road.ENVELOPING[input] then
+      local tyre = require "hd.tyre"
+      if model then require("hd.cases").check_tyres(model, input) end
+      local file = opts["--tyre"] and tyre.read(opts["--tyre"], require("gen.sandbox").read_file) or nil
+      tyre_spec = tyre.resolve { file = file, radius = opts["--tire-radius"] or desc.tire_radius, cam = cam, what = "--cam" }
+      local t_note = tyre.note(file, desc)
+      if t_note then io.stderr:write("humpdyn: note: ", t_note, "\n") end
+    end
     local croad, info
     if model then
-      fit = road.for_model(desc, input, { tire_radius = opts["--tire-radius"], tire_width = opts["--tire-width"] }, model,
-        models.gen(model).derive.values(model, opts["--set"]), "profile --model " .. opts["--model"])
+      fit = road.for_model(desc, input, { tire_radius = opts["--tire-radius"], tire_width = opts["--tire-width"],
+        tyre = tyre_spec }, model, models.gen(model).derive.values(model, opts["--set"]), "profile --model " .. opts["--model"])
       croad, info, L = fit.road, fit.info, fit.wheelbase
     else
-      croad, info = road.build(desc, input, { tire_radius = opts["--tire-radius"] })
+      croad, info = road.build(desc, input, { tire_radius = opts["--tire-radius"], tyre = tyre_spec })
     end
     local T, n
     local win = opts["--window"]
@@ -612,6 +658,8 @@ command {
       n = math.floor(T * rate + 0.5) + 1
     end
     local header, rows
+    local slope = opts["--slope"]
+    if slope and model then die("profile: --slope is for the road's tracks; with --model each input is its own column") end
     if model then
       -- the inputs as the simulator computes them (tracks, bands and delays)
       header, rows = road.model_profile(fit, v, T, n)
@@ -619,11 +667,23 @@ command {
       header = { "t_s", "x_m", "front_m", "rear_m" }
       local two = desc.two_tracks
       if two then header = { "t_s", "x_m", "front_m", "rear_m", "front_right_m", "rear_right_m" } end
+      if slope then
+        for _, h in ipairs(two and { "front_slope", "rear_slope", "front_right_slope", "rear_right_slope" }
+                              or { "front_slope", "rear_slope" }) do header[#header + 1] = h end
+      end
       rows = {}
       for k = 0, n - 1 do
         local t = k == n - 1 and T or k * (T / (n - 1))
-        local row = { t, info.origin + v * t, croad:eval(2, v * t), croad:eval(2, v * t - L) }
-        if two then row[5], row[6] = croad:eval(1, v * t), croad:eval(1, v * t - L) end
+        local row = { t, info.origin + v * t, (croad:eval(2, v * t)), (croad:eval(2, v * t - L)) }
+        if two then row[5], row[6] = (croad:eval(1, v * t)), (croad:eval(1, v * t - L)) end
+        if slope then
+          row[#row + 1] = (croad:slope(2, v * t))
+          row[#row + 1] = (croad:slope(2, v * t - L))
+          if two then
+            row[#row + 1] = (croad:slope(1, v * t))
+            row[#row + 1] = (croad:slope(1, v * t - L))
+          end
+        end
         rows[k + 1] = row
       end
     end

@@ -32,6 +32,11 @@
 --   envelope  the centre path of a rigid tyre of radius R, minus R: a
 --             concentric arc (closed form) for circular and arc humps,
 --             the exact numerical dilation (gen: src/envelope.c) otherwise
+--   tandem    the effective road of an enveloping tyre: the tandem of
+--             elliptical cams (Schmeitz 2004; src/tandem.c), its effective
+--             height as the input and its effective slope beside it
+--   footprint the surface averaged over the tyre's contact length
+-- (tandem and footprint take the tyre of hd.tyre: opts.tyre)
 -- Time origin: t = 0 when the wheel input of the front axle first leaves
 -- zero (for the thesis input and circular humps that is when a real tyre
 -- first touches the first hump, so thesis and envelope inputs align).
@@ -610,7 +615,16 @@ function M.parse(expr, opts)
   return v
 end
 
-M.INPUTS = { "thesis", "point", "envelope" }
+M.INPUTS = { "thesis", "point", "envelope", "tandem", "footprint" }
+
+-- The inputs that need an enveloping tyre's parameters (hd.tyre).
+M.ENVELOPING = { tandem = true, footprint = true }
+
+-- The enveloping inputs' profiles are within this of the exact functions
+-- (m, and the slope's in m/m): 0.1 um moves the thesis case's VDV by 2e-8
+-- of itself against 1e-9 m, at a third of the pieces (each a breakpoint
+-- the integrator restarts at).
+M.ENVELOPING_TOL = 1e-7
 
 -- measured{} with a given file reader (a study's: files next to it).
 M.measured = measured
@@ -692,7 +706,7 @@ end
 -- which builds its profile in C: Appendix C's input moved to where a real
 -- tyre first touches the first hump, the surface itself, or the tyre's
 -- envelope (in closed form for circular arcs, else the numerical dilation).
-local function input_track(tr, input, R)
+local function input_track(tr, input, R, tyre)
   if #tr.pieces == 0 then return nil end
   if input == "thesis" then
     local d = tr.thesis
@@ -707,8 +721,13 @@ local function input_track(tr, input, R)
     if not R then die("--input envelope needs the tyre radius (--tire-radius R, or circular{tire_radius=R})") end
     if tr.humps then return { pieces = arc_envelope(tr.humps, R) } end
     return { envelope = { pieces = tr.pieces, R = R, tol = 1e-9 } }
+  elseif input == "tandem" or input == "footprint" then
+    if not tyre then die("--input %s needs the tyre's parameters (hd.tyre)", input) end
+    if input == "footprint" then return { footprint = { pieces = tr.pieces, L = tyre.contact_length, tol = M.ENVELOPING_TOL } } end
+    return { tandem = { a = tyre.a_e, b = tyre.b_e, c = tyre.c_e, ls = tyre.l_s, n = tyre.cams, pieces = tr.pieces,
+                        tol = M.ENVELOPING_TOL } }
   end
-  die("--input must be thesis, point or envelope, got '%s'", tostring(input))
+  die("--input must be %s, got '%s'", table.concat(M.INPUTS, ", "), tostring(input))
 end
 
 -- Value and slope of a piece at s (src/road.c's formulas).
@@ -888,10 +907,10 @@ local function build_for_inputs(desc, input, R, opts)
   local function band(i)
     local b = cache[i]
     if not b then
-      local d = input_track(lanes.tracks[i], input, R)
-      local pieces, err = {}, 0
-      if d then pieces, err = sim.profile(d) end
-      b = { pieces = pieces, err = err }
+      local d = input_track(lanes.tracks[i], input, R, opts.tyre)
+      local pieces, err, slopes, soft = {}, 0, {}, false
+      if d then pieces, err, slopes, soft = sim.profile(d) end
+      b = { pieces = pieces, err = err, slopes = slopes, soft = soft }
       cache[i] = b
     end
     return b
@@ -912,37 +931,57 @@ local function build_for_inputs(desc, input, R, opts)
     else
       parts[1] = { band(band_index(lanes, y)), 1 }
     end
-    local pieces
-    if #parts == 1 then pieces = parts[1][1].pieces
+    -- the height, and an enveloping tyre's effective slope, mixed alike
+    -- (soft where every band's profile is: the smooth joins stay smooth)
+    local pieces, slopes, soft
+    if #parts == 1 then pieces, slopes, soft = parts[1][1].pieces, parts[1][1].slopes, parts[1][1].soft
     else
-      local list = {}
-      for k, q in ipairs(parts) do list[k] = { q[1].pieces, q[2] } end
+      local list, slist = {}, {}
+      soft = true
+      for k, q in ipairs(parts) do
+        list[k], slist[k] = { q[1].pieces, q[2] }, { q[1].slopes, q[2] }
+        soft = soft and q[1].soft
+      end
       pieces = mix_pieces(list)
+      slopes = input == "tandem" and mix_pieces(slist) or {}
     end
     for _, q in ipairs(parts) do err = math.max(err, q[1].err) end
-    inputs[j] = { pieces = pieces }
+    inputs[j] = { pieces = pieces, slope_pieces = slopes, soft = soft }
   end
   local lb, rb = band(band_index(lanes, 0)), band(band_index(lanes, -0.0, true))
   -- C aligns all of them together (the tracks take part in the origin)
-  local road, info = sim.road { left = { pieces = lb.pieces }, right = { pieces = rb.pieces }, inputs = inputs }
+  local road, info = sim.road { left = { pieces = lb.pieces, slope_pieces = lb.slopes, soft = lb.soft },
+                                right = { pieces = rb.pieces, slope_pieces = rb.slopes, soft = rb.soft }, inputs = inputs }
   info.envelope_error = math.max(info.envelope_error, err, lb.err, rb.err)
   return road, info
 end
 
 -- Build the C road for an input model.  opts.tire_radius overrides the
--- road's; for a road whose height varies across the lane, opts.input_y
--- (the model's inputs' lateral positions, M.input_lateral) and
--- opts.tire_width build it for those inputs.  Returns the road (s = 0
--- where the first wheel input leaves 0) and info {origin (the front
--- wheel's x then), length, envelope_error}.
+-- road's; opts.tyre is the enveloping tyre (hd.tyre.resolve) of the
+-- tandem and footprint inputs; for a road whose height varies across the
+-- lane, opts.input_y (the model's inputs' lateral positions,
+-- M.input_lateral) and opts.tire_width build it for those inputs.
+-- Returns the road (s = 0 where the first wheel input leaves 0) and info
+-- {origin (the front wheel's x then), length, envelope_error}.
 function M.build(desc, input, opts)
   opts = opts or {}
   input = input or "thesis"
   local R = opts.tire_radius or desc.tire_radius
   if desc.lanes and opts.input_y then return build_for_inputs(desc, input, R, opts) end
-  local left = input_track(desc.left, input, R)
-  local right = input_track(desc.right, input, R)
+  local left = input_track(desc.left, input, R, opts.tyre)
+  -- the same track on both sides: one description, which sim.road builds once
+  local right = desc.right == desc.left and left or input_track(desc.right, input, R, opts.tyre)
   return sim.road { left = left, right = right }
+end
+
+-- The largest height of a road's surface above or below the flat road
+-- (for the property file's ELLIPS_MAX_STEP note): of every lateral band.
+function M.max_height(desc)
+  local worst = 0
+  for _, tr in ipairs(desc.lanes and desc.lanes.tracks or { desc.left, desc.right }) do
+    worst = math.max(worst, sim.surface_height(tr.pieces))
+  end
+  return worst
 end
 
 -- The road of a model: desc built for the model's inputs at parameter
@@ -955,7 +994,7 @@ end
 function M.for_model(desc, input, opts, model, values, what)
   local runtime = require "hd.runtime"
   local handle, pv = runtime.generated(model), runtime.param_vector(model, values)
-  local build = { tire_radius = opts.tire_radius }
+  local build = { tire_radius = opts.tire_radius, tyre = opts.tyre }
   if desc.lanes then
     build.input_y = M.input_lateral(model, values)
     build.tire_width = opts.tire_width or 0
@@ -978,10 +1017,11 @@ end
 
 -- Every wheel input of a model (fit: M.for_model) over its road against
 -- time, as the simulator computes them: the header {"t_s", "x_m",
--- "<input>_m", ...} and n rows over [0, T] s at speed v m/s.
+-- "<input>_m" (a slope input "<input>"), ...} and n rows over [0, T] s at speed v m/s.
 function M.model_profile(fit, v, T, n)
   local header = { "t_s", "x_m" }
-  for j, r in ipairs(fit.model.inputs) do header[j + 2] = r.name .. "_m" end
+  -- (an effective slope is a ratio: no unit)
+  for j, r in ipairs(fit.model.inputs) do header[j + 2] = r.name .. (r.kind == "slope" and "" or "_m") end
   local rows = {}
   for k = 0, n - 1 do
     local t = k == n - 1 and T or k * (T / (n - 1))

@@ -12,6 +12,7 @@
 --     speed = function(c) return c.speed end,  -- km/h (default: c.speed)
 --     set = function(c) return {beta_k = 2} end, -- parameter overrides (table or function)
 --     input = "thesis", window = "thesis", units = "g", standards = false,
+--     tyre = "car.tir", cam = {c_e = 2},   -- the tandem/footprint inputs' tyre (hd.tyre)
 --     weighting = "Wk", tire_radius = nil, outputs = {"a_driver", "a_body"},
 --     tire_width = 0,   -- m: a tyre's tread, on roads varying across the lane (cushion{});
 --                       -- or a list, one per road input (twin rear tyres)
@@ -216,6 +217,7 @@ end
 -- The computed metrics of the catalogue by source (no classes).
 local OUTPUT, WEIGHTED, LUMBAR = metrics.of_source("output", true), metrics.of_source("weighted", true),
   metrics.of_source("lumbar", true)
+local SEAT = metrics.of_source("seat")
 local CONTACT = metrics.of_source("contact", true)
 
 
@@ -223,11 +225,14 @@ local CONTACT = metrics.of_source("contact", true)
 -- source =, entry =}, ... }, the thesis's metrics and (standards) those
 -- of the weighted and lumbar channels.  An output with a role (labels:
 -- name -> "driver" | "body") names its columns by the role.
+-- seat_label: the driver's label when the multi-axis evaluation runs
+-- (standards and a model declaring the seat's x or y): its columns
+-- (catalogue source seat, classes too) after the others.
 local column_lists = {}
-local function metric_columns(outs, labels, weighting, standards)
+local function metric_columns(outs, labels, weighting, standards, seat_label)
   local subjects = {}
   for q, name in ipairs(outs) do subjects[q] = labels[name] or name end
-  local mkey = table.concat(subjects, "\0") .. "\0" .. weighting .. "\0" .. tostring(standards)
+  local mkey = table.concat(subjects, "\0") .. "\0" .. weighting .. "\0" .. tostring(standards) .. "\0" .. (seat_label or "")
   if column_lists[mkey] then return column_lists[mkey] end
   local cols = {}
   local function add(e, q, subject)
@@ -238,6 +243,11 @@ local function metric_columns(outs, labels, weighting, standards)
     if standards then
       for _, e in ipairs(WEIGHTED) do add(e, q, name) end
       for _, e in ipairs(LUMBAR) do add(e, q, name) end
+    end
+  end
+  if seat_label then
+    for _, e in ipairs(SEAT) do
+      cols[#cols + 1] = { col = metrics.column(e.key, seat_label), key = e.key, source = "seat", entry = e, from = e.from }
     end
   end
   column_lists[mkey] = cols
@@ -254,11 +264,17 @@ local function fill_row(ctx, info, r, shard, colentry)
   row.cpu_s = r.cpu_s
   local failed = r.status ~= status.OK and r ~= PLACEHOLDER
   if failed then ctx.failed = ctx.failed + 1 end
-  local m, ch = r.metrics, r.channels
-  if failed then m, ch = FAILED_METRICS, FAILED_METRICS end
+  local m, ch, st = r.metrics, r.channels, r.seats
+  if failed then m, ch, st = FAILED_METRICS, FAILED_METRICS, FAILED_METRICS end
   for _, c in ipairs(info.cols) do
-    local from = c.source == "output" and m[c.q] or ch[cases_mod.channel_of(c.q, c.source)]
-    row[c.col] = from[c.key]
+    if c.source == "seat" then
+      local v = (st or {})[1] or {}
+      if c.from then row[c.col] = r == PLACEHOLDER and "" or metrics.class(c.key, v[c.from])
+      else row[c.col] = v[c.key] end
+    else
+      local from = c.source == "output" and m[c.q] or ch[cases_mod.channel_of(c.q, c.source)]
+      row[c.col] = from[c.key]
+    end
     colentry[c.col] = c.entry
   end
   if r.contact then
@@ -305,9 +321,21 @@ function M.run_cases(ctx, spec)
     if desc == nil then die("cases{}: road is required (a road, or a function of the case returning one)") end
     local input = value_of(spec.input, c, "thesis")
     local R = value_of(spec.tire_radius, c, nil)
+    -- the enveloping tyre: a property file next to the study and/or cam
+    -- parameters (hd.tyre), for the tandem and footprint inputs only
+    local tyre_name, cam = value_of(spec.tyre, c, nil), value_of(spec.cam, c, nil)
+    local tyre, tyre_file
+    if road.ENVELOPING[input] then
+      cases_mod.check_tyres(model, input)
+      tyre_file = tyre_name and ctx.read_tyre(tyre_name) or nil
+      tyre = require("hd.tyre").resolve { file = tyre_file, radius = R or desc.tire_radius, cam = cam,
+                                          what = "cases{} cam" }
+    elseif tyre_name or cam then
+      die("cases{}: tyre and cam apply to the enveloping inputs (input = \"tandem\" or \"footprint\"), not %s", input)
+    end
     -- the radius the build uses (the case's, else the road's) is part of the key
-    local key = road_key(desc, input, R or desc.tire_radius)
-    local build = { tire_radius = R }
+    local key = road_key(desc, input, R or desc.tire_radius) .. "," .. require("hd.tyre").key(tyre)
+    local build = { tire_radius = R, tyre = tyre }
     if road.lateral(desc) then
       -- a road varying across the lane is built for this model's inputs
       build.input_y = road.input_lateral(model, values)
@@ -317,6 +345,11 @@ function M.run_cases(ctx, spec)
     local croad = roads[key]
     if not croad then
       croad = road.build(desc, input, build)
+      local tn = tyre and require("hd.tyre").note(tyre_file, desc)
+      if tn and not ctx.noted[tn] then
+        ctx.noted[tn] = true
+        ctx.note(tn)
+      end
       roads[key] = croad
       road_pieces[croad] = croad:count()
       -- once per kind of note in the whole study, not once per gap
@@ -360,10 +393,20 @@ function M.run_cases(ctx, spec)
     local outs = value_of(spec.outputs, c, nil) or mi.default_outputs
     local weighting = value_of(spec.weighting, c, "Wk")
     local exact_jerk = value_of(spec.exact_jerk, c, false)
-    local chans
+    local chans, seats, seat_label
     if standards then
       chans = cases_mod.channels({ model = model, values = values }, outs, weighting)
       for _, ch in ipairs(chans) do ch.exact_jerk = exact_jerk end
+      -- the multi-axis evaluation at the driver's seat, when the model
+      -- declares the seat's fore-aft or lateral acceleration
+      local driver
+      for _, o in ipairs(outs) do if (mi.labels[o] or o) == "driver" or o == "a_driver" then driver = driver or o end end
+      local seat = driver and cases_mod.seat_outputs(model, driver)
+      if seat then
+        local extra, entry = cases_mod.seat_channels({ model = model, values = values }, seat, #chans)
+        for _, ch in ipairs(extra) do chans[#chans + 1] = ch end
+        seats, seat_label = { entry }, mi.labels[driver] or driver
+      end
     end
     local row = { case = i }
     for k, v in pairs(c) do row[k] = v end
@@ -373,7 +416,7 @@ function M.run_cases(ctx, spec)
       -- the matrix engine's handle holds its parameters already
       model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
       window = wkind, window_s = window_s, rate = rate, settle = settle,
-      units = units, outputs = outs, channels = chans,
+      units = units, outputs = outs, channels = chans, seats = seats,
     }
     table.insert(g.cases, case)
     local T, n = case.t_end, case.n_samples
@@ -384,8 +427,8 @@ function M.run_cases(ctx, spec)
     -- the estimated cost, for balancing shards: simulated time times the
     -- state size (with the weighting filters), plus the breakpoints
     local cost = T * (2 * #model.coords + (standards and 8 * #outs or 0)) + 0.01 * road_pieces[croad]
-    table.insert(g.index, { row = row, cols = metric_columns(outs, mi.labels, weighting, standards), contacts = mi.contacts,
-                            jkey = jkey, cost = cost })
+    table.insert(g.index, { row = row, cols = metric_columns(outs, mi.labels, weighting, standards, seat_label),
+                            contacts = mi.contacts, jkey = jkey, cost = cost })
   end
   local total = 0
   for _, g in ipairs(order) do total = total + #g.cases end
@@ -429,7 +472,7 @@ function M.run_cases(ctx, spec)
         for j, r in ipairs(out) do
           local k = todo_at[c0 + j - 1]
           local rec = { status = r.status, message = r.message, cpu_s = r.cpu_s, metrics = r.metrics,
-                        channels = r.channels, contact = r.contact }
+                        channels = r.channels, contact = r.contact, seats = r.seats }
           res[k] = rec
           known[g.index[k].jkey] = rec
           fresh[#fresh + 1] = { g.index[k].jkey, rec }
@@ -802,6 +845,16 @@ function M.run(path, opts)
     return mname
   end
   vocab.measured = road.measured(function(name) return read_source(beside(name, "measured{} file"), "measured{}") end)
+  -- a tyre property file (cases{tyre = "x.tir"}), read beside the study
+  -- and parsed once
+  local tyres = {}
+  ctx.read_tyre = function(name)
+    if not tyres[name] then
+      local rel = beside(name, "tyre file")
+      tyres[name] = require("hd.tyre").read(rel, function() return read_source(rel, "tyre file") end, false)
+    end
+    return tyres[name]
+  end
   vocab.range = function(a, b, step)
     step = step or 1
     if type(a) ~= "number" or type(b) ~= "number" or type(step) ~= "number" or step <= 0 then
@@ -809,8 +862,9 @@ function M.run(path, opts)
     end
     return options.arange(a, b, step, "range()")
   end
-  -- profile{road=, input=, speed= (km/h), window= (s), rate=, tire_radius=, wheelbase=}:
-  -- the wheel inputs against time and position, as rows t_s, x_m, front_m, rear_m
+  -- profile{road=, input=, speed= (km/h), window= (s), rate=, tire_radius=, wheelbase=,
+  -- tyre=, cam=}: the wheel inputs against time and position, as rows t_s,
+  -- x_m, front_m, rear_m (and front_slope, rear_slope: the effective slopes)
   vocab.profile = function(p)
     if type(p) ~= "table" then die("profile{...} takes a table") end
     local desc = p.road
@@ -830,11 +884,19 @@ function M.run(path, opts)
       end
       return n
     end
+    local input = p.input or "thesis"
+    local tyre
+    if road.ENVELOPING[input] then
+      if type(desc) ~= "table" then die("profile{}: road must be a road (road{...} or a road expression)") end
+      tyre = require("hd.tyre").resolve { file = p.tyre and ctx.read_tyre(p.tyre) or nil, radius = R or desc.tire_radius,
+                                          cam = p.cam, what = "profile{} cam" }
+    end
     if p.model ~= nil then
-      -- every input of a model: t_s, x_m and a column per input (m)
+      -- every input of a model: t_s, x_m and a column per input (m; a slope input's is a ratio)
       if type(p.model) ~= "string" then die("profile{}: model must be a model name or file") end
       local model = models.load(ctx.model_path(p.model))
-      local fit = road.for_model(desc, p.input or "thesis", { tire_radius = R, tire_width = p.tire_width }, model,
+      if tyre then cases_mod.check_tyres(model, input) end
+      local fit = road.for_model(desc, input, { tire_radius = R, tire_width = p.tire_width, tyre = tyre }, model,
         models.gen(model).derive.values(model, p.set or {}), "profile{model = " .. p.model .. "}")
       local T = p.window or (fit.road:length() + fit.wheelbase) / v + 0.2
       local header, rows = road.model_profile(fit, v, T, samples(T))
@@ -844,10 +906,10 @@ function M.run(path, opts)
         for j, h in ipairs(header) do row[h] = r[j] end
         list[k] = row
       end
-      for _, h in ipairs(header) do units[h] = h == "t_s" and "s" or "m" end
+      for _, h in ipairs(header) do units[h] = h == "t_s" and "s" or h:match("_m$") and "m" or "m/m" end
       return results(list, header, units)
     end
-    local croad, info = road.build(desc, p.input or "thesis", { tire_radius = R })
+    local croad, info = road.build(desc, input, { tire_radius = R, tyre = tyre })
     local L = p.wheelbase or sim.thesis.wheelbase
     local T = p.window or (croad:length() + L) / v + 0.2
     local n = samples(T)
@@ -855,9 +917,11 @@ function M.run(path, opts)
     for k = 0, n - 1 do
       local t = k * T / (n - 1)
       rows[k + 1] = { t_s = t, x_m = info.origin + v * t, front_m = (croad:eval(2, v * t)),
-                      rear_m = (croad:eval(2, v * t - L)) }
+                      rear_m = (croad:eval(2, v * t - L)), front_slope = (croad:slope(2, v * t)),
+                      rear_slope = (croad:slope(2, v * t - L)) }
     end
-    return results(rows, { "t_s", "x_m", "front_m", "rear_m" }, { t_s = "s", x_m = "m", front_m = "m", rear_m = "m" })
+    return results(rows, { "t_s", "x_m", "front_m", "rear_m", "front_slope", "rear_slope" },
+                   { t_s = "s", x_m = "m", front_m = "m", rear_m = "m", front_slope = "m/m", rear_slope = "m/m" })
   end
   -- results(rows [, columns [, units]]): a table of rows computed in the
   -- study, usable like a result of cases{} (where, csv, figure)

@@ -38,3 +38,17 @@ ok $? "a cached model needs no compiler"
 sed 's/m_L", 40/m_L", 42/' "$M" > "$C/changed2.lua"
 CC=/nonexistent/cc "$H" sweep "$C/changed2.lua" --road "$ROAD" --speeds 20 > /dev/null 2> "$C/cc.err"
 [ $? = 2 ] && grep -q "needs a C compiler" "$C/cc.err"; ok $? "no compiler: a clear message and exit 2"
+# two compiled models alive in one process: each is loaded by its
+# descriptor, whose number the second reuses; each must run its own code
+# (glibc's dlopen returns an object already loaded under the same name)
+mkdir -p "$C/two"
+sed 's/m_L", 40/m_L", 44/' "$M" > "$C/two/a.lua"
+sed 's/m_L", 40/m_L", 43/' "$M" > "$C/two/b.lua"
+cat > "$C/two/s.lua" <<LUA
+local r = cases { model = function(c) return c.m end, vary = { { "m", { "a.lua", "b.lua" } } }, road = $ROAD, speed = 20,
+                  outputs = { "a_body" } }
+csv("two.csv", r)
+LUA
+"$H" run "$C/two/s.lua" --out "$C/two/out" > /dev/null 2> "$C/two.err"
+r=$?
+[ $r = 0 ]; ok $? "two model files compiled and loaded at once in one study each run their own code (exit $r: $(head -c 300 "$C/two.err"))"
