@@ -57,7 +57,7 @@ for _, h in ipairs(HEIGHTS) do
     xlabel = "speed (km/h)", ylabel = "lift-offs per passage", series = series }
   local f2 = figure { file = "vdv_change_" .. tag .. "cm.svg", title = string.format("Driver's VDV with lifting tyres relative to the thesis's tyres, %g cm", h * 100),
     xlabel = "speed (km/h)", ylabel = "VDV_{contact} / VDV_{linear} - 1", series = series_v }
-  section { id = "h" .. tag, title = string.format("%g cm humps at S_cr", h * 100),
+  section { id = "h" .. tag, thesis = false, title = string.format("%g cm humps at S_cr", h * 100),
     claim = "The thesis's tyre model never lets a wheel leave the road: does that matter over these humps?",
     verdict = { status = "open", evidence = table.concat(summary, "; ", #summary - 3, #summary) .. string.format(
       ". Why so slow: a circular hump meets the road at a right angle, so the rigid tyre's envelope climbs with a slope step of sqrt((R + r)^2 - R^2) / R = %.2f at first contact; the wheel's input velocity jumps by that times the speed and the wheel bounces off the hump once the jump exceeds roughly the wheel-hop frequency times the static tyre deflection (a real tyre's footprint would round the step off).",

@@ -61,7 +61,7 @@ for _, rd in ipairs(ROADS) do
   end
   local n = sub:count()
   local rear_worse = (worst_count.rear_left or 0) + (worst_count.rear_right or 0)
-  section { id = rd[1], title = "Seats over " .. rd[2],
+  section { id = rd[1], thesis = false, title = "Seats over " .. rd[2],
     claim = "The thesis judges the humps by the driver alone: is the driver the occupant who suffers most?",
     verdict = { status = rear_worse > n / 2 and "not supported" or (rear_worse > 0 and "partly" or "supported"),
       evidence = string.format("The largest VDV is the %s of %d speeds. The worse rear passenger's VDV is %.2f to %.2f times the driver's.",

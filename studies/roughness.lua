@@ -81,7 +81,7 @@ for _, cls in ipairs(CLASSES) do
   txt[#txt + 1] = string.format("class %s: road %.2f, with the hump %.2f (extra %.2f)", cls, r.vdv_road, r.vdv_humped, r.vdv_extra)
 end
 local a30, d30 = at("A", 30), at("D", 30)
-section { id = "baseline", title = "The hump against the road's own dose",
+section { id = "baseline", thesis = false, title = "The hump against the road's own dose",
   claim = "On a smooth road a hump's dose is all there is; on a rough road it adds to the road's own.",
   verdict = { status = "supported",
     evidence = string.format("At 30 km/h (m/s^1.75, means of %d realisations of 100 m): %s; the hump alone on a smooth road %.2f. " ..

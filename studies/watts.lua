@@ -49,7 +49,7 @@ for _, r in ipairs(ROADS) do
 end
 local wa, wb = trend("watts", 20, 60)
 local sa1, sb1 = trend("short10", 20, 60)
-section { id = "watts", title = "Watts hump and short humps",
+section { id = "watts", thesis = false, title = "Watts hump and short humps",
   claim = "A speed control hump should be comfortable at the design speed and punish speeding (thesis section 1.2, after Watts): which profile does?",
   verdict = { status = (wb > wa and sb1 < sa1) and "supported" or "open",
     evidence = "Driver's VDV (m/s^1.75): " .. table.concat(txt, "; ") ..

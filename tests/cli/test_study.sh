@@ -100,6 +100,10 @@ for s in studies/*.lua; do
   else
     nok "studies/$b.lua runs and reports" "$T/$b.log"
   fi
+  # none of them reproduces a thesis figure, so none may caption one so
+  if [ -s "$T/$b/report.html" ] && grep -q 'thesis-faithful' "$T/$b/report.html"; then
+    nok "studies/$b.lua: no figure is captioned thesis-faithful" "$T/$b/report.html"
+  else ok "studies/$b.lua: no figure is captioned thesis-faithful"; fi
 done
 # the fleet's findings that the issue asks for hold in its report: the bus
 # straddles a 1.7 m cushion the car climbs; one-side crossings excite roll
