@@ -115,6 +115,14 @@ else nok "fleet: the bus straddles the cushion; a one-side crossing excites roll
 if section_of "$T/hump_design/report.html" bus | grep -q 'class="verdict supported"'; then
   ok "hump_design: the bus stays within the health guidance over every family's design"
 else nok "hump_design: the bus stays within the health guidance over every family's design" "$T/hump_design.log"; fi
+# the car's comfort is Annex C's scale read against a_v (not MTVV): every
+# feasible design's a_v at the speed limit is within 0.8 m/s^2
+if python3 -c 'import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+ok = [r for r in rows if r["feasible"] == "yes"]
+sys.exit(not (len(ok) >= 2 and all(float(r["av_v [m/s^2]"]) <= 0.8 + 1e-6 for r in ok)))' "$T/hump_design/designs.csv"; then
+  ok "hump_design: the car's comfort at the limit is a_v <= 0.8 for every feasible design"
+else nok "hump_design: the car's comfort at the limit is a_v <= 0.8 for every feasible design" "$T/hump_design/designs.csv"; fi
 # a map figure: the image, its grid data and the traced contour lines
 if [ -s "$T/design_map/vdv_gap_1m.svg" ] && grep -q '<image' "$T/design_map/vdv_gap_1m.svg" \
    && [ "$(grep -c '^ *[0-9]' "$T/design_map/vdv_gap_1m_c1.dat")" -gt 3 ]; then
