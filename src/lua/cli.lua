@@ -875,11 +875,17 @@ command {
       io.write(metrics.markdown())
       return status.OK
     end
+    -- columns as wide as their widest entry, so every row lines up
+    local rows, width = {}, { 0, 0, 0, 0 }
     for _, e in ipairs(metrics.list) do
       local unit = e.unit ~= "" and e.unit or "-"
       if e.unit_g then unit = unit .. " (g: " .. e.unit_g .. ")" end
-      io.write(string.format("%-11s %-19s %-22s %-9s %s\n", e.key, e.column, unit, e.source, e.description))
+      local r = { e.key, e.column, unit, e.source, e.description }
+      for k = 1, 4 do width[k] = math.max(width[k], #r[k]) end
+      rows[#rows + 1] = r
     end
+    local fmt = string.format("%%-%ds  %%-%ds  %%-%ds  %%-%ds  %%s\n", width[1], width[2], width[3], width[4])
+    for _, r in ipairs(rows) do io.write(string.format(fmt, table.unpack(r))) end
     return status.OK
   end,
 }
