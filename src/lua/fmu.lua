@@ -25,7 +25,6 @@ local sys = require "hd.os"
 local host = require "hd.host"
 local status = require "hd.status"
 local derive = require "gen.derive"
-local E = require "gen.expr"
 
 local M = {}
 
@@ -66,12 +65,15 @@ function M.layout(model, rates)
   return L
 end
 
--- The coordinates a point's vertical position involves (symbolically).
-local function point_coords(model, target)
-  local z = derive.point_z(model, target, false)
+-- The independent coordinates a kinematic output (of a point along its
+-- axis, or of a motion) involves: its form's non-zero coefficients, after
+-- the constraints' elimination (derive.output_form, the generator's own).
+local function output_coords(model, o)
+  local f = derive.output_form(model, o)
   local out = {}
   for i, c in ipairs(model.coords) do
-    if not z:coeff(E.sym(c.name), 1):is_zero() then out[#out + 1] = i end
+    local a = f.c[c.name]
+    if a and not a:is_zero() then out[#out + 1] = i end
   end
   return out
 end
@@ -107,14 +109,24 @@ function M.variables(model, values)
                  initial = "calculated", unit = c.unit .. "/s^2", derivative = v[i].index,
                  description = "acceleration of " .. c.name }
   end
+  -- an input is a road height (m) or, for a longitudinal tyre force, the
+  -- effective slope of the road under a height input (dimensionless)
   for j, r in ipairs(model.inputs) do
-    u[j] = add { name = r.name, causality = "input", variability = "continuous", start = 0, unit = "m",
-                 description = "road height under input " .. r.name .. " (m, up; at x_" .. r.name .. ", y_" .. r.name .. ")" }
+    if r.kind == "slope" then
+      u[j] = add { name = r.name, causality = "input", variability = "continuous", start = 0, unit = "1",
+                   description = "effective road slope dh/ds under input " .. r.of.name ..
+                     " (dimensionless, rising ahead positive; tilts its longitudinal tyre force)" }
+    else
+      u[j] = add { name = r.name, causality = "input", variability = "continuous", start = 0, unit = "m",
+                   description = "road height under input " .. r.name .. " (m, up; at x_" .. r.name .. ", y_" .. r.name .. ")" }
+    end
   end
   if rates then
     for j, r in ipairs(model.inputs) do
+      local slope = r.kind == "slope"
       ud[j] = add { name = "der(" .. r.name .. ")", causality = "input", variability = "continuous", start = 0,
-                    unit = "m/s", description = "rate of the road height " .. r.name .. " (a damper meets the road here)" }
+                    unit = slope and "1/s" or "m/s", description = slope and ("rate of the effective slope " .. r.name)
+                      or ("rate of the road height " .. r.name .. " (a damper meets the road here)") }
     end
   end
   local y = {}
@@ -192,7 +204,7 @@ function M.variables(model, values)
       if o.coord then
         for i, c in ipairs(model.coords) do if c.name == o.coord then coords[1] = i end end
       else
-        coords = point_coords(model, o.target)
+        coords = output_coords(model, o)
       end
       for _, i in ipairs(coords) do
         if o.kind == "accel" then union(set, acc[i])
@@ -362,6 +374,16 @@ function M.documentation(model, vars, info, tool, events)
     "(calculated parameters). For a vehicle at speed v whose front inputs are at x<sub>f</sub>, input j " ..
     "reads the road profile h at s<sub>j</sub>(t) = s<sub>0</sub> + v t &minus; (x<sub>f</sub> &minus; x<sub>j</sub>): " ..
     "the rear axle sees the front's road a wheelbase later.</p>")
+  local slopes = {}
+  for _, r in ipairs(model.inputs) do
+    if r.kind == "slope" then slopes[#slopes + 1] = "<code>" .. esc(r.name) .. "</code> (of <code>" .. esc(r.of.name) .. "</code>)" end
+  end
+  if #slopes > 0 then
+    line("<p>Inputs " .. table.concat(slopes, ", ") .. " are not heights but the effective slope dh/ds of the road under " ..
+      "the height input named (dimensionless, rising ahead positive): the profile's slope at s<sub>j</sub>(t) for a point " ..
+      "follower, the enveloping tyre's effective slope otherwise. The longitudinal tyre force is that slope times the " ..
+      "tyre's vertical load, backwards at the wheel centre.</p>")
+  end
   if info.rates then
     line("<p>A damper meets the road in this model, so the equations take the rate of each road input as " ..
       "an input too: set <code>der(NAME)</code> = v &middot; dh/ds at s<sub>j</sub>(t). (Changing the " ..

@@ -48,11 +48,21 @@ if nm -D --defined-only "$T/car/binaries/linux64/full_car_8dof.so" | awk '{ prin
 else ok "the library exports only the FMI functions (the model's own symbols are hidden)"; fi
 
 # the schemas and the official headers
-models="full_car_8dof full_car_4seats full_car_8dof_liftoff half_car_seat quarter_car"
+# every in-tree model exports (3-D points, constraints, contact, slope inputs)
+models=$(for f in "$ROOT"/models/*.lua; do basename "$f" .lua; done)
+bad=""
+for m in $models; do build "v_$m" "$m" || bad="$bad $m"; done
+if [ -z "$bad" ]; then ok "every in-tree model exports an FMU ($(echo $models | wc -w) models)"
+else nok "humpdyn fmu fails for:$bad" "$T/v_${bad##* }.log"; fi
+# the ride model's slope inputs are dimensionless slopes, not heights
+if [ "$(xp v_full_car_ride 'string(//ScalarVariable[@name="slope_y_FR"]/@description)' | grep -c 'effective road slope')" = 1 ] \
+   && [ "$(xp v_full_car_ride 'string(//ScalarVariable[@name="slope_y_FR"]/Real/@unit)')" = 1 ] \
+   && [ "$(xp v_full_car_ride 'string(//ScalarVariable[@name="y_FR"]/Real/@unit)')" = m ]; then
+  ok "a longitudinal force's slope input is described and united as a slope (1), a height input as m"
+else nok "the ride model's slope inputs in modelDescription.xml" "$T/v_full_car_ride/modelDescription.xml"; fi
 if have_official; then
   bad=""
   for m in $models; do
-    build "v_$m" "$m" || bad="$bad $m(build)"
     xmllint --noout --schema "$FMI/schema/fmi2ModelDescription.xsd" "$T/v_$m/modelDescription.xml" > "$T/xsd.log" 2>&1 || bad="$bad $m"
   done
   if [ -z "$bad" ]; then ok "modelDescription.xml of every in-tree model validates against the FMI 2.0 schema"
@@ -90,11 +100,12 @@ if cc -std=c11 -Wall -Wextra -Werror $HFLAGS -I"$ROOT/src/fmu" "$ROOT/tests/fmu/
   ok "the dlopen harness builds${HFLAGS:+ against the official headers}"; else nok "the dlopen harness builds" "$T/cc.log"; fi
 
 # run DIR MODEL_ID OUT [harness args]: the car's four road inputs by name
-inputs() { # DIR NAMES...: --input options (with the rate where the FMU has one)
+inputs() { # DIR NAMES...: --input options (with the rate where the FMU has one); slope_* inputs as --slope
   _d=$1; shift
   for _u in "$@"; do
     _r=$(vr "$_d" "der($_u)")
-    printf -- '--input %s:%s%s ' "$(vr "$_d" "$_u")" "$(vr "$_d" "x_$_u")" "${_r:+:$_r}"
+    case "$_u" in slope_*) _k=--slope ;; *) _k=--input ;; esac
+    printf -- '%s %s:%s%s ' "$_k" "$(vr "$_d" "$_u")" "$(vr "$_d" "x_$_u")" "${_r:+:$_r}"
   done
 }
 harness() { # DIR OUT ARGS...
@@ -136,6 +147,16 @@ harness car car.csv --speed 30 $ROADARGS $(inputs car $CAR_IN) --output a_driver
 "$H" simulate full_car_8dof --road "$HUMP" --speed 30 $SIM > "$T/car_sim.csv" 2> /dev/null
 compare "the car's FMU through the FMI API = humpdyn simulate (a_driver, a_body, z_G, theta_y)" car.csv car_sim.csv \
   "a_driver=a_driver a_body=a_body z_G=z_G_m theta_y=theta_y_rad"
+
+# 1b. the ride model: 3-D points (the seat's fore-aft output), one-sided
+# contacts, rate inputs and the longitudinal force's slope inputs
+RIDE_IN="y_FR y_FL y_RR y_RL slope_y_FR slope_y_FL slope_y_RR slope_y_RL"
+harness v_full_car_ride ride.csv --speed 30 $ROADARGS $(inputs v_full_car_ride $RIDE_IN) \
+  --output a_driver:"$(vr v_full_car_ride a_driver)" --output a_driver_x:"$(vr v_full_car_ride a_driver_x)" \
+  --output F_long_FR:"$(vr v_full_car_ride F_long_FR)" > "$T/h.log" 2>&1 || nok "the harness runs the ride model's FMU" "$T/h.log"
+"$H" simulate full_car_ride --road "$HUMP" --speed 30 $SIM > "$T/ride_sim.csv" 2> /dev/null
+compare "the ride model's FMU (slopes, rates, contacts) through the FMI API = humpdyn simulate (a_driver, a_driver_x, F_long_FR)" \
+  ride.csv ride_sim.csv "a_driver=a_driver a_driver_x=a_driver_x F_long_FR=F_long_FR"
 
 # 2. bilinear suspension: state events
 build bil full_car_8dof --set beta_k=0.5 --set beta_c=0.3 || nok "the bilinear FMU builds" "$T/bil.log"

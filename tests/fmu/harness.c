@@ -19,6 +19,7 @@
 ** usage: harness LIB.so GUID OUT.csv
 **          --nx N --nz N --speed KMH --height H --length L --t-end T --rate HZ --step H
 **          --input VR_U:VR_X[:VR_RATE]...   (a road input, where it acts, its rate)
+**          --slope VR_U:VR_X[:VR_RATE]...   (a slope input: the road's dh/ds there, its rate)
 **          --output NAME:VR...  --param VR=VALUE...  --expect-error TEXT
 */
 #define _XOPEN_SOURCE 700 /* M_PI, strndup */
@@ -97,7 +98,7 @@ static void *need(void *lib, const char *name)
 static int nx, nz, n_in, n_out;
 static double v, height, length, t_end, rate, step;
 static fmi2ValueReference vr_u[MAXV], vr_x[MAXV], vr_rate[MAXV], vr_out[MAXV];
-static int has_rate[MAXV];
+static int has_rate[MAXV], is_slope[MAXV];
 static char *out_name[MAXV];
 static double x_in[MAXV], x_front;
 static fmi2Component comp;
@@ -111,6 +112,11 @@ static void road(int j, double t, double *h, double *dh)
   if (s <= 0 || s >= length) {
     *h = 0;
     *dh = 0;
+    return;
+  }
+  if (is_slope[j]) { /* the slope dh/ds and its rate v d2h/ds2 */
+    *h = height * M_PI / length * sin(2 * M_PI * s / length);
+    *dh = height * 2 * M_PI * M_PI / (length * length) * cos(2 * M_PI * s / length) * v;
     return;
   }
   *h = height * (1 - cos(2 * M_PI * s / length)) / 2;
@@ -251,10 +257,11 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--rate") == 0) rate = atof(b);
     else if (strcmp(a, "--step") == 0) step = atof(b);
     else if (strcmp(a, "--expect-error") == 0) expect_error = b;
-    else if (strcmp(a, "--input") == 0) {
+    else if (strcmp(a, "--input") == 0 || strcmp(a, "--slope") == 0) {
       unsigned u, xx, r;
       int k = sscanf(b, "%u:%u:%u", &u, &xx, &r);
-      if (k < 2 || n_in >= MAXV) die("--input VR_U:VR_X[:VR_RATE], got %s", b);
+      if (k < 2 || n_in >= MAXV) die("%s VR_U:VR_X[:VR_RATE], got %s", a, b);
+      is_slope[n_in] = strcmp(a, "--slope") == 0;
       vr_u[n_in] = u;
       vr_x[n_in] = xx;
       has_rate[n_in] = k == 3;
