@@ -24,14 +24,16 @@ end
 -- Multiply two integers, refusing results beyond +-2^62.
 local function mul(a, b)
   if abs(a * 1.0 * b) >= LIMIT then
-    error("rational coefficient overflow (" .. a .. " * " .. b .. ")", 0)
+    error("a coefficient of the equations outgrows exact 63-bit fractions (" .. a .. " * " .. b .. "): " ..
+      "write the model's numbers with fewer digits, or declare the long ones as parameters (params{})", 0)
   end
   return a * b
 end
 
 local function add(a, b)
   if abs(a * 1.0 + b) >= LIMIT then
-    error("rational coefficient overflow (" .. a .. " + " .. b .. ")", 0)
+    error("a coefficient of the equations outgrows exact 63-bit fractions (" .. a .. " + " .. b .. "): " ..
+      "write the model's numbers with fewer digits, or declare the long ones as parameters (params{})", 0)
   end
   return a + b
 end
@@ -57,9 +59,32 @@ end
 
 function M.is(x) return getmetatable(x) == Q end
 
+-- The simplest fraction p/q (continued-fraction convergents, q below
+-- 2^24) within tol of x, or nil.
+local function simplest(x, tol)
+  local h0, h1, k0, k1 = 0, 1, 1, 0
+  local r = x
+  for _ = 1, 64 do
+    local a = math.floor(r)
+    local h2, k2 = a * h1 + h0, a * k1 + k0
+    if k2 >= 2 ^ 24 or abs(h2) >= 2 ^ 53 then return nil end
+    if abs(h2 / k2 - x) <= tol then return tointeger(h2), tointeger(k2) end
+    local f = r - a
+    if f == 0 then return nil end
+    r = 1 / f
+    h0, h1, k0, k1 = h1, h2, k1, k2
+  end
+  return nil
+end
+
 -- Convert a Lua number to the rational with the same shortest decimal
 -- representation: 0.761 becomes 761/1000 exactly, not the binary double
--- nearest to it.  Numbers with no such representation in 63 bits fail.
+-- nearest to it.  A number whose shortest decimal needs 16 or 17 digits
+-- is the result of arithmetic in the model file (0.1 + 0.2, 1/3,
+-- 3.0 - 3.3), not a value someone wrote: it becomes the simplest fraction
+-- within 4 units in its last place (3/10, 1/3, -3/10), else its 15-digit
+-- decimal, so that products of such numbers stay exact fractions of
+-- 63 bits.  Numbers with no representation in 63 bits fail.
 function M.from_number(x)
   if mtype(x) == "integer" then return make(x, 1) end
   if x ~= x or x == math.huge or x == -math.huge then
@@ -72,6 +97,11 @@ function M.from_number(x)
     s = string.format("%." .. p .. "g", x)
     if tonumber(s) == x then break end
   end
+  if tonumber(s) ~= x or #s:gsub("^-", ""):gsub("[eE].*$", ""):gsub("[.]", ""):gsub("^0+", "") > 15 then
+    local n, d = simplest(abs(x), abs(x) * 2 ^ -50)
+    if n then return make(x < 0 and -n or n, d) end
+    s = string.format("%.15g", x)
+  end
   local sign, digits, frac, exp = s:match("^(-?)(%d*)%.?(%d*)[eE]?([-+]?%d*)$")
   if not digits then error("cannot read number " .. s, 0) end
   local mant = digits .. frac
@@ -83,6 +113,10 @@ function M.from_number(x)
     error("number " .. s .. " has too many digits to be an exact coefficient", 0)
   end
   if sign == "-" then n = -n end
+  if e + #mant > 18 or e < -18 then
+    error("number " .. s .. " is too large or too small to be an exact coefficient of the equations: " ..
+      "declare it as a parameter (params{}), whose value stays a number", 0)
+  end
   if e >= 0 then
     for _ = 1, e do n = mul(n, 10) end
     return make(n, 1)

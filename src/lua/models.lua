@@ -61,6 +61,17 @@ function M.resolver(embedded_only)
   end
 end
 
+-- Call f(...); an error message that names no place (the generator's own
+-- arithmetic: a coefficient that outgrows exact fractions) is given the
+-- model file's name, so the user knows which file to change.
+local function in_file(display, f, ...)
+  local res = table.pack(pcall(f, ...))
+  if res[1] then return table.unpack(res, 2, res.n) end
+  local err = res[2]
+  if type(err) == "string" and not err:find("^[^\n]-:%d+:") then err = display .. ": " .. err end
+  error(err, 0)
+end
+
 -- Load and derive; returns the derived model (fields of gen.dsl + gen.derive)
 -- with .source_text and .builtin.
 function M.load(arg, opts)
@@ -69,8 +80,8 @@ function M.load(arg, opts)
   if cache[key] then return cache[key] end
   opts = opts or {}
   opts.resolve = M.resolver(loc.builtin ~= nil)
-  local model = dsl.load_string(loc.source, loc.display, opts)
-  derive.derive(model)
+  local model = in_file(loc.display, dsl.load_string, loc.source, loc.display, opts)
+  in_file(loc.display, derive.derive, model)
   model.builtin = loc.builtin
   cache[key] = model
   return model

@@ -14,3 +14,9 @@ for f in tests/bad/*.lua; do
     *) echo "not ok $n - $f"; echo "#   expected: $exp"; echo "#   got:      $out" ;;
   esac
 done
+# numbers computed in a model file (1/3, 0.1 + 0.2, 3.0 - 3.3) are not
+# mistakes: they derive exactly, as their simplest fractions
+n=$((n + 1))
+K=$("$H" matrices tests/models/computed_geometry.lua 2>&1 | tr -d ' \n' | sed -n 's/.*"K":\[\(\[[^]]*\],\[[^]]*\]\)\].*/\1/p')
+if [ "$K" = '["1300","-200"],["-200","370/3"]' ]; then echo "ok $n - computed positions derive exactly (K = $K)"
+else echo "not ok $n - computed positions: K = '$K'"; fi

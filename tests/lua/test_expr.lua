@@ -11,7 +11,17 @@ local a, b, c, x, y = E.sym("a"), E.sym("b"), E.sym("c"), E.sym("x"), E.sym("y")
 T.ok(Q.eq(Q.from_number(0.761), Q.new(761, 1000)), "0.761 is exactly 761/1000")
 T.ok(E.equal(E.num(0.1) + E.num(0.2), E.num(3, 10)), "0.1 + 0.2 = 3/10 exactly")
 T.eq(Q.tostring(Q.mul(Q.new(2, 3), Q.new(9, 4))), "3/2", "2/3 * 9/4 = 3/2")
-T.raises(function() Q.mul(Q.new(2^40), Q.new(2^40)) end, "overflow", "coefficient overflow is an error")
+T.raises(function() Q.mul(Q.new(2^40), Q.new(2^40)) end, "outgrows exact", "coefficient overflow is an error")
+-- a number computed in a model file is its simplest fraction within 4 ulps
+for _, c in ipairs({ { 0.1 + 0.2, 3, 10 }, { 1 / 3, 1, 3 }, { 3.0 - 3.3, -3, 10 }, { 2 / 7, 2, 7 }, { -5 / 3, -5, 3 } }) do
+  T.ok(Q.eq(Q.from_number(c[1]), Q.new(c[2], c[3])), string.format("%.17g becomes %d/%d", c[1], c[2], c[3]))
+end
+T.ok(Q.eq(Q.from_number(math.pi), Q.new(314159265358979, 10 ^ 14)), "pi (no small fraction) becomes its 15-digit decimal")
+T.ok(Q.eq(Q.from_number(1.011), Q.new(1011, 1000)) and Q.eq(Q.from_number(19.96e3), Q.new(19960)),
+  "a number written with 15 digits or fewer keeps its exact decimal")
+T.ok(pcall(function() return Q.mul(Q.mul(Q.from_number(1 / 3), Q.from_number(1 / 3)), Q.from_number(0.1 + 0.2)) end),
+  "products of computed numbers stay exact fractions (1/3 * 1/3 * 3/10)")
+T.raises(function() Q.from_number(1e-20 / 3) end, "declare it as a parameter", "a number too small for 63-bit fractions says what to do")
 T.raises(function() E.num(0 / 0) end, "non-finite", "NaN is refused")
 
 -- canonical form: equal expressions compare equal
