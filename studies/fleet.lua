@@ -18,8 +18,10 @@
 --          0.315 m in front and twin drive tyres spanning 0.6 m
 -- The seats' accelerations are vertical and Wk-weighted (ISO 2631-1): VDV
 -- and MTVV; the lumbar dose D_z of ISO 2631-5:2004 (its neural network)
--- for shocks.  (The multi-axis a_v of ISO 2631-1 needs the seats' fore-aft
--- and lateral accelerations, issue 14, not merged here.)
+-- for shocks.  (The bus and the truck move their seats vertically only, so
+-- the multi-axis a_v of ISO 2631-1 -- the ride model's av_driver, used by
+-- design_map.lua and hump_design.lua -- is not defined for them; the car
+-- is the thesis car so that all three are judged on the same vertical axis.)
 --
 -- Sections:
 --   fleet     every vehicle over the same designs (full-width humps from

@@ -7,8 +7,9 @@
 -- the isotropic coherence, three realisations each), once as it is and
 -- once with a Watts hump (an arc 3.7 m long and 10 cm high) laid in its
 -- middle: the same realisation cut at 50 m, the hump between the halves.
--- The driver's Wk-weighted VDV (vertical, ISO 2631-1; the multi-axis a_v
--- comes with issue 14) is a fourth-power dose, VDV^4 = integral of a_w^4,
+-- The driver's Wk-weighted VDV (vertical, ISO 2631-1: the thesis car's
+-- seat moves vertically only; the ride model's multi-axis a_v is in
+-- design_map.lua) is a fourth-power dose, VDV^4 = integral of a_w^4,
 -- so the hump's extra dose is
 --     VDV_extra = (VDV_with^4 - VDV_road^4)^(1/4),
 -- compared with the VDV of the same hump on a smooth road.  The wheel
