@@ -63,8 +63,10 @@ seat, bump and rebound stops, fore-aft motion and the longitudinal tyre force &m
 cams, the whole passage, ISO 2631-1 Wk-weighted VDV in m/s<sup>1.75</sup>; its CSV files also hold the multi-axis
 evaluation at the seat: a<sub>v</sub>, the total VDV, Annex C's comfort, the caution zone, the Directive's values).</p>
 <p><b>Agreement with the thesis's code.</b> The runs of this report (humpdyn's default tolerances, rtol 1e-6) agree with the
-thesis's MATLAB code run in Octave at a tight tolerance (RelTol 1e-10) to %s relative in every VDV, peak and jerk
-(<code>tests/thesis/test_agreement.sh</code>; at rtol 1e-10 humpdyn agrees to 4e-9, <code>tests/thesis/test_octave.sh</code>).
+thesis's MATLAB code run in Octave at a tight tolerance (RelTol 1e-10) to %s relative in every VDV, peak and jerk of
+the cases compared: one hump with each tyre, 10 humps at S<sub>cr</sub>, 5 and 2 humps at 2 S<sub>cr</sub>, 10&ndash;100 km/h
+(19 cases; <code>tests/thesis/test_agreement.sh</code> checks 8 of them on every run, all 19 with AGREEMENT_FULL=1; the
+figures of Sections 5.10&ndash;5.31 run the same model and input with other parameters and are not compared case by case; at rtol 1e-10 humpdyn agrees to 4e-9, <code>tests/thesis/test_octave.sh</code>).
 The thesis's own numbers came from ode45 at its default tolerance (RelTol 1e-3, AbsTol 1e-6), which is less exact than
 both: measured against these runs, it differs by up to 5 %% in the driver's VDV over one hump and up to 4.4 %% over 10 humps,
 its signed peaks change sign where the positive and negative peaks are close, and over one hump at 100 km/h (R_T2) it
