@@ -45,16 +45,22 @@ local function zeros(n, m)
 end
 
 -- Parameter values: defaults, then overrides (name -> number).  Unknown
--- names are an error naming the option.
-function M.values(model, overrides)
+-- names and values that are not finite numbers are errors naming the
+-- option (what: "--set" by default, "cases{} set" from a study).
+function M.values(model, overrides, what)
+  what = what or "--set"
   local v = {}
   for _, p in ipairs(model.params) do v[p.name] = p.default + 0.0 end
   for name, x in pairs(overrides or {}) do
     if not model.param_index[name] then
       local known = {}
       for _, p in ipairs(model.params) do known[#known + 1] = p.name end
-      error(string.format("--set %s: model '%s' has no parameter '%s' (it has: %s)",
-        name, model.name, name, table.concat(known, ", ")), 0)
+      error(string.format("%s %s: model '%s' has no parameter '%s' (it has: %s)",
+        what, tostring(name), model.name, tostring(name), table.concat(known, ", ")), 0)
+    end
+    if type(x) ~= "number" or x ~= x or x == math.huge or x == -math.huge then
+      error(string.format("%s %s: the value must be a finite number, got %s", what, name,
+        type(x) == "number" and tostring(x) or type(x) == "string" and string.format("%q", x) or "a " .. type(x)), 0)
     end
     v[name] = x
   end

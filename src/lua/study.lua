@@ -300,8 +300,25 @@ local function fill_row(ctx, info, r, shard, colentry)
 end
 
 -- Run a cases{} specification; returns Results.
+-- The fields cases{} reads (any of them may be a function of the case);
+-- anything else is a mistake, refused rather than ignored.
+local CASE_FIELDS = {}
+for _, k in ipairs({ "model", "vary", "list", "set", "road", "input", "tire_radius", "tire_width", "tyre", "cam", "speed",
+                     "window", "settle", "rate", "units", "weighting", "standards", "outputs", "solver", "engine",
+                     "exact_jerk" }) do
+  CASE_FIELDS[k] = true
+end
+
 function M.run_cases(ctx, spec)
   if type(spec) ~= "table" then die("cases{...} takes a table") end
+  for k in pairs(spec) do
+    if not CASE_FIELDS[k] then
+      local names = {}
+      for name in pairs(CASE_FIELDS) do names[#names + 1] = name end
+      table.sort(names)
+      die("cases{}: unknown field '%s' (the fields: %s)", tostring(k), table.concat(names, ", "))
+    end
+  end
   local list, vary_names = expand(spec)
   local colentry = {} -- metric column -> catalogue entry
   local models_by = {}
@@ -319,7 +336,9 @@ function M.run_cases(ctx, spec)
     end
     local model = mi.model
     local overrides = value_of(spec.set, c, {}) or {}
-    local values = derive.values(model, overrides)
+    if type(overrides) ~= "table" then die("cases{}: set must be a table of parameter values (or a function of the case returning one)") end
+    local ok, values = pcall(derive.values, model, overrides, "cases{} set")
+    if not ok then die("%s", values) end
     local desc = value_of(spec.road, c)
     if desc == nil then die("cases{}: road is required (a road, or a function of the case returning one)") end
     local input = value_of(spec.input, c, "thesis")
@@ -532,6 +551,20 @@ local function write_csv(ctx, name, res, columns)
   if getmetatable(res) ~= Results then die("csv(%s, ...): the second argument must be the result of cases{}", tostring(name)) end
   if ctx.shard then return name end -- a shard writes only its journal
   columns = columns or res.columns
+  if type(columns) ~= "table" then die("csv(%s, ...): the columns must be a list of names", tostring(name)) end
+  -- a column neither the results list nor any row holds is a misspelling:
+  -- refused, not written empty
+  local known = {}
+  for _, c in ipairs(res.columns or {}) do known[c] = true end
+  for _, c in ipairs(columns) do
+    if not known[c] then
+      for _, r in ipairs(res.rows) do if r[c] ~= nil then known[c] = true break end end
+      if not known[c] then
+        die("csv(%s, ...): no column '%s' in these results (they have: %s)", tostring(name), tostring(c),
+          table.concat(res.columns or {}, ", "))
+      end
+    end
+  end
   local rows = {}
   for i, r in ipairs(res.rows) do
     local row = {}

@@ -88,6 +88,10 @@ err "a vocabulary error names the calling line" "bad.lua:3: cases{}: road is req
 local r = cases { model = "quarter_car", vary = { { "speed", { 10 } } } }'
 err "an error in a callback names the study line" "bad.lua:1: circular{}: height must be positive" 'cases { model = "quarter_car", vary = { { "speed", { 10 } } },
   road = function(c) return circular { n = 1, height = -1, gap = 0, tire_radius = 0.3 } end }'
+err "an unknown cases{} field is refused, not ignored" "bad.lua:1: cases{}: unknown field 'mat'" 'cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 }, mat = true }'
+err "a parameter value that is not a number is refused in the study's terms" 'bad.lua:1: cases{} set k_s: the value must be a finite number, got "x"' 'cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 }, set = { k_s = "x" } }'
+err "csv() of a column the results do not have is refused, not written empty" "bad.lua:2: csv(r.csv, ...): no column 'vdv_drvier'" 'local r = cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 } }
+csv("r.csv", r, { "speed_kmh", "vdv_drvier" })'
 if "$H" run "$T/nosuch.lua" > "$T/out" 2> "$T/err"; then nok "missing study file"; elif grep -q "cannot open study file" "$T/err"; then ok "missing study file"; else nok "missing study file" "$T/err"; fi
 
 # the studies beyond the thesis run to the end, every case succeeds and
