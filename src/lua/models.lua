@@ -148,6 +148,17 @@ function M.resolver(loc)
   end
 end
 
+-- Call f(...); an error message that names no place (the generator's own
+-- arithmetic: a coefficient that outgrows exact fractions) is given the
+-- model file's name, so the user knows which file to change.
+local function in_file(display, f, ...)
+  local res = table.pack(pcall(f, ...))
+  if res[1] then return table.unpack(res, 2, res.n) end
+  local err = res[2]
+  if type(err) == "string" and not err:find("^[^\n]-:%d+:") then err = display .. ": " .. err end
+  error(err, 0)
+end
+
 -- Load and derive; returns the derived model (fields of gen.dsl + gen.derive)
 -- with .source_text, .builtin and .gen (its generator).
 function M.load(arg, opts)
@@ -158,12 +169,12 @@ function M.load(arg, opts)
   opts.budget = opts.budget or M.BUDGET
   opts.resolve = M.resolver(loc.builtin == nil and loc or nil)
   local gen = loc.builtin and M.GLOBAL or M.generator()
-  local model = gen.dsl.load_string(loc.source, loc.display, opts)
+  local model = in_file(loc.display, gen.dsl.load_string, loc.source, loc.display, opts)
   if #model.coords > M.MAX_DOF then
     error(string.format("%s: %d coordinates exceed the limit of %d for a model (--max-dof N raises it)", loc.display,
       #model.coords, M.MAX_DOF), 0)
   end
-  gen.derive.derive(model)
+  in_file(loc.display, gen.derive.derive, model)
   model.builtin = loc.builtin
   model.gen = gen
   cache[key] = model

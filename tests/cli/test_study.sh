@@ -88,6 +88,10 @@ err "a vocabulary error names the calling line" "bad.lua:3: cases{}: road is req
 local r = cases { model = "quarter_car", vary = { { "speed", { 10 } } } }'
 err "an error in a callback names the study line" "bad.lua:1: circular{}: height must be positive" 'cases { model = "quarter_car", vary = { { "speed", { 10 } } },
   road = function(c) return circular { n = 1, height = -1, gap = 0, tire_radius = 0.3 } end }'
+err "an unknown cases{} field is refused, not ignored" "bad.lua:1: cases{}: unknown field 'mat'" 'cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 }, mat = true }'
+err "a parameter value that is not a number is refused in the study's terms" 'bad.lua:1: cases{} set k_s: the value must be a finite number, got "x"' 'cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 }, set = { k_s = "x" } }'
+err "csv() of a column the results do not have is refused, not written empty" "bad.lua:2: csv(r.csv, ...): no column 'vdv_drvier'" 'local r = cases { model = "quarter_car", vary = { { "speed", { 10 } } }, road = circular { n = 1, height = 0.05, tire_radius = 0.3 } }
+csv("r.csv", r, { "speed_kmh", "vdv_drvier" })'
 if "$H" run "$T/nosuch.lua" > "$T/out" 2> "$T/err"; then nok "missing study file"; elif grep -q "cannot open study file" "$T/err"; then ok "missing study file"; else nok "missing study file" "$T/err"; fi
 
 # the studies beyond the thesis run to the end, every case succeeds and
@@ -100,6 +104,10 @@ for s in studies/*.lua; do
   else
     nok "studies/$b.lua runs and reports" "$T/$b.log"
   fi
+  # none of them reproduces a thesis figure, so none may caption one so
+  if [ -s "$T/$b/report.html" ] && grep -q 'thesis-faithful' "$T/$b/report.html"; then
+    nok "studies/$b.lua: no figure is captioned thesis-faithful" "$T/$b/report.html"
+  else ok "studies/$b.lua: no figure is captioned thesis-faithful"; fi
 done
 # the fleet's findings that the issue asks for hold in its report: the bus
 # straddles a 1.7 m cushion the car climbs; one-side crossings excite roll
@@ -111,6 +119,14 @@ else nok "fleet: the bus straddles the cushion; a one-side crossing excites roll
 if section_of "$T/hump_design/report.html" bus | grep -q 'class="verdict supported"'; then
   ok "hump_design: the bus stays within the health guidance over every family's design"
 else nok "hump_design: the bus stays within the health guidance over every family's design" "$T/hump_design.log"; fi
+# the car's comfort is Annex C's scale read against a_v (not MTVV): every
+# feasible design's a_v at the speed limit is within 0.8 m/s^2
+if python3 -c 'import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+ok = [r for r in rows if r["feasible"] == "yes"]
+sys.exit(not (len(ok) >= 2 and all(float(r["av_v [m/s^2]"]) <= 0.8 + 1e-6 for r in ok)))' "$T/hump_design/designs.csv"; then
+  ok "hump_design: the car's comfort at the limit is a_v <= 0.8 for every feasible design"
+else nok "hump_design: the car's comfort at the limit is a_v <= 0.8 for every feasible design" "$T/hump_design/designs.csv"; fi
 # a map figure: the image, its grid data and the traced contour lines
 if [ -s "$T/design_map/vdv_gap_1m.svg" ] && grep -q '<image' "$T/design_map/vdv_gap_1m.svg" \
    && [ "$(grep -c '^ *[0-9]' "$T/design_map/vdv_gap_1m_c1.dat")" -gt 3 ]; then
