@@ -6,12 +6,18 @@
 **             | {thesis = {n=, r=, R=, S=}}                             Appendix C's input
 **             | {envelope = {pieces = SURFACE, R=, tol=}}               a rigid tyre's path
 **             each with shift = d (moved by d along s; default 0)
+**       and inputs = {TRACK, ...} (optional): a road built for one model's
+**       inputs, one profile per input (a road varying across the lane).
 **       The road is then aligned (hd_road_align): s = 0 where the first
 **       wheel input leaves zero.
+**   sim.profile(TRACK)           -> pieces, envelope_error (one track's
+**                                   profile, not aligned)
 **   road:pieces(track)           -> list of pieces (track 1 right, 2 left)
+**   road:inputs()                -> the number of per-input profiles (0: tracks)
+**   road:input_pieces(j)         -> the pieces of input j's own profile
 **   road:eval(track, s)          -> z, dz/ds, d2z/ds2
 **   road:length()                -> the distance the inputs cover (m)
-**   road:count()                 -> pieces on both tracks
+**   road:count()                 -> pieces on both tracks and every input's
 **   sim.dilation_at(pieces, R, s) -> e, de/ds, contact point (the exact
 **                                   envelope at one point: a test oracle)
 **   sim.critical_spacing(r, R)   -> S_cr (thesis Eq 4.1)
@@ -24,6 +30,7 @@
 ** takes it, so a Lua error never leaks one.
 */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <lauxlib.h>
@@ -176,6 +183,30 @@ static void build_track(lua_State *L, int idx, hd_profile *pr, double *err)
     hd_profile_shift(pr, d);
 }
 
+/* inputs = {TRACK, ...} at idx into r's per-input profiles; each is
+   counted by n_inputs before it is built, so the road's __gc frees what a
+   Lua error leaves half-built. */
+static void read_inputs(lua_State *L, int idx, hd_road *r, double *err)
+{
+  size_t n = lua_rawlen(L, idx);
+  if (n == 0)
+    return;
+  r->inputs = calloc(n, sizeof *r->inputs);
+  if (r->inputs == NULL)
+    luaL_error(L, "out of memory");
+  for (size_t j = 0; j < n; j++) {
+    double e = 0.0;
+    hd_profile_init(&r->inputs[j]);
+    r->n_inputs = j + 1;
+    lua_rawgeti(L, idx, (lua_Integer)j + 1);
+    if (lua_isnil(L, -1))
+      luaL_error(L, "road: inputs[%d] is missing (give {pieces = {}} for a flat one)", (int)j + 1);
+    build_track(L, lua_gettop(L), &r->inputs[j], &e);
+    lua_pop(L, 1);
+    *err = fmax(*err, e);
+  }
+}
+
 static int l_road(lua_State *L)
 {
   static const char *const sides[2] = {"right", "left"};
@@ -195,14 +226,30 @@ static int l_road(lua_State *L)
     r->track[k] = *pr[k];
     hd_profile_init(pr[k]);
   }
+  double in_err = 0.0;
+  if (lua_getfield(L, 1, "inputs") == LUA_TTABLE)
+    read_inputs(L, lua_gettop(L), r, &in_err);
+  lua_pop(L, 1);
   double origin = hd_road_align(r);
   lua_createtable(L, 0, 3);
   lua_pushnumber(L, origin);
   lua_setfield(L, -2, "origin");
   lua_pushnumber(L, hd_road_length(r));
   lua_setfield(L, -2, "length");
-  lua_pushnumber(L, fmax(err[0], err[1]));
+  lua_pushnumber(L, fmax(fmax(err[0], err[1]), in_err));
   lua_setfield(L, -2, "envelope_error");
+  return 2;
+}
+
+/* sim.profile(TRACK): one track's profile as pieces (where its
+   description puts them: not aligned) and its envelope error bound. */
+static int l_profile(lua_State *L)
+{
+  double err = 0.0;
+  hd_profile *pr = push_profile_box(L);
+  build_track(L, 1, pr, &err);
+  push_pieces(L, pr);
+  lua_pushnumber(L, err);
   return 2;
 }
 
@@ -241,7 +288,25 @@ static int road_length(lua_State *L)
 static int road_count(lua_State *L)
 {
   hd_road *r = hd_lsim_road(L, 1);
-  lua_pushinteger(L, (lua_Integer)(r->track[0].n + r->track[1].n));
+  size_t n = r->track[0].n + r->track[1].n;
+  for (size_t j = 0; j < r->n_inputs; j++)
+    n += r->inputs[j].n;
+  lua_pushinteger(L, (lua_Integer)n);
+  return 1;
+}
+
+static int road_inputs(lua_State *L)
+{
+  lua_pushinteger(L, (lua_Integer)hd_lsim_road(L, 1)->n_inputs);
+  return 1;
+}
+
+static int road_input_pieces(lua_State *L)
+{
+  hd_road *r = hd_lsim_road(L, 1);
+  lua_Integer j = luaL_checkinteger(L, 2);
+  luaL_argcheck(L, j >= 1 && (size_t)j <= r->n_inputs, 2, "no such input profile");
+  push_pieces(L, &r->inputs[j - 1]);
   return 1;
 }
 
@@ -275,6 +340,8 @@ static int l_inputs(lua_State *L)
   hd_road *road = hd_lsim_road(L, 3);
   double v = luaL_checknumber(L, 4), time = luaL_checknumber(L, 5);
   double *u = hd_lsim_scratch(L, (size_t)(3 * ni) * sizeof *u);
+  if (road->n_inputs != 0 && road->n_inputs != (size_t)ni)
+    return luaL_error(L, "the road was built for a model with %d inputs, not %d", (int)road->n_inputs, ni);
   if (hd_model_init(&m, t, p, &check) != HD_OK)
     return check > 0 ? luaL_error(L, "parameter check %d failed", check) : luaL_error(L, "out of memory");
   hd_inputs_at(&m, road, v, time, u, u + ni, u + 2 * ni);
@@ -292,11 +359,14 @@ static const luaL_Reg road_methods[] = {
   {"eval", road_eval},
   {"length", road_length},
   {"count", road_count},
+  {"inputs", road_inputs},
+  {"input_pieces", road_input_pieces},
   {NULL, NULL},
 };
 
 static const luaL_Reg road_funcs[] = {
   {"road", l_road},
+  {"profile", l_profile},
   {"dilation_at", l_dilation_at},
   {"critical_spacing", l_critical_spacing},
   {"inputs", l_inputs},

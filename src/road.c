@@ -175,6 +175,19 @@ void hd_road_free(hd_road *r)
 {
   hd_profile_free(&r->track[0]);
   hd_profile_free(&r->track[1]);
+  for (size_t j = 0; j < r->n_inputs; j++)
+    hd_profile_free(&r->inputs[j]);
+  free(r->inputs);
+  r->inputs = NULL;
+  r->n_inputs = 0;
+}
+
+/* The profiles of a road: its two tracks, then its per-input profiles. */
+static size_t road_profiles(const hd_road *r) { return 2 + r->n_inputs; }
+
+static const hd_profile *road_profile(const hd_road *r, size_t k)
+{
+  return k < 2 ? &r->track[k] : &r->inputs[k - 2];
 }
 
 /* The origin is the earliest onset of the two tracks (0 for a flat road),
@@ -182,13 +195,17 @@ void hd_road_free(hd_road *r)
 double hd_road_align(hd_road *r)
 {
   double origin = HUGE_VAL;
-  for (int k = 0; k < 2; k++)
-    if (r->track[k].n > 0 && r->track[k].pieces[0].s0 < origin)
-      origin = r->track[k].pieces[0].s0;
+  for (size_t k = 0; k < road_profiles(r); k++) {
+    const hd_profile *pr = road_profile(r, k);
+    if (pr->n > 0 && pr->pieces[0].s0 < origin)
+      origin = pr->pieces[0].s0;
+  }
   if (origin == HUGE_VAL)
     origin = 0.0;
   hd_profile_shift(&r->track[0], -origin);
   hd_profile_shift(&r->track[1], -origin);
+  for (size_t j = 0; j < r->n_inputs; j++)
+    hd_profile_shift(&r->inputs[j], -origin);
   r->x_origin = origin;
   return origin;
 }
@@ -196,8 +213,10 @@ double hd_road_align(hd_road *r)
 double hd_road_length(const hd_road *r)
 {
   double len = 0.0;
-  for (int k = 0; k < 2; k++)
-    if (r->track[k].n > 0 && r->track[k].pieces[r->track[k].n - 1].s1 > len)
-      len = r->track[k].pieces[r->track[k].n - 1].s1;
+  for (size_t k = 0; k < road_profiles(r); k++) {
+    const hd_profile *pr = road_profile(r, k);
+    if (pr->n > 0 && pr->pieces[pr->n - 1].s1 > len)
+      len = pr->pieces[pr->n - 1].s1;
+  }
   return len;
 }

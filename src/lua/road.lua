@@ -14,6 +14,12 @@
 --   flattop{n=, height=, ramp=, top=, gap=}  ramps and a plateau (a speed table)
 --   bars{n=, height=, width=, gap=}      rectangular bars (rumble strips)
 --   measured{file=, interp="linear"|"cubic", scale=1}  a CSV of (distance, height)
+--   iso8608{class="A".."H", length=, seed=1, waviness=2, ...}  a random road of
+--       an ISO 8608 class on two correlated tracks (src/roughness.c)
+--   cushion{n=, height=, width=, length=, ramp=, offset=, lane=, gap=}
+--       speed cushions: narrow flat-topped humps, width wide, centred
+--       offset m left of the vehicle's centreline; a vehicle whose track is
+--       wider than the cushion straddles it
 -- Composition:
 --   sequence{a, b, ..., gap = 5}         one after the other
 --   tracks{left = a, right = b, left_offset = 0, right_offset = 0}
@@ -270,6 +276,116 @@ local function measured(read_file)
   end
 end
 
+-- iso8608{class = "A".."H" | gd0 =, length =, seed = 1, waviness = 2,
+-- band = {lo, hi} (cycles/m; default ISO 8608's 0.011 (or 1/length) to
+-- 2.83), dx = (node spacing; default 1/(8 hi)), track = 1.5 (m between the
+-- two wheel paths the coherence is for), coherence = "isotropic" |
+-- "independent" | "identical", from = 0, to = length}: the profile of
+-- include/humpdyn/roughness.h on [from, to] of a realisation of the given
+-- length, as cubic Hermite pieces through exact heights and slopes at the
+-- nodes, less the straight line through its end values so that it starts
+-- and ends at road level (a humped road and the same road without its
+-- humps: sequence{iso8608{..., to = a}, humps, iso8608{..., from = a}}).
+local roughness_cache, roughness_order = {}, {}
+
+local function roughness_nodes(spec)
+  local key = string.format("%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%s|%d", spec.gd0, spec.waviness, spec.length,
+    spec.n_lo, spec.n_hi, spec.dx, spec.track, spec.coherence, spec.seed)
+  local r = roughness_cache[key]
+  if r then return r end
+  r = require("hd.roughness").generate(spec)
+  roughness_cache[key] = r
+  roughness_order[#roughness_order + 1] = key
+  if #roughness_order > 8 then roughness_cache[table.remove(roughness_order, 1)] = nil end
+  return r
+end
+
+-- Value and slope of the cubic Hermite cell (z0, d0) - (z1, d1) of width h
+-- at t in [0, 1].
+local function hermite(z0, d0, z1, d1, h, t)
+  local t2, t3 = t * t, t * t * t
+  local z = (2 * t3 - 3 * t2 + 1) * z0 + (t3 - 2 * t2 + t) * h * d0 + (-2 * t3 + 3 * t2) * z1 + (t3 - t2) * h * d1
+  local dz = ((6 * t2 - 6 * t) * z0 + (3 * t2 - 4 * t + 1) * h * d0 + (-6 * t2 + 6 * t) * z1 + (3 * t2 - 2 * t) * h * d1) / h
+  return z, dz
+end
+
+-- The pieces of one track's nodes on [a, b], shifted to start at 0 and
+-- less the line through the end values.
+local function roughness_track(nodes, n, L, a, b)
+  local h = L / n
+  local pts = {}
+  local function at(x)
+    local j = math.min(n - 1, math.floor(x / h))
+    local z, dz = hermite(nodes.z[j + 1], nodes.dz[j + 1], nodes.z[j + 2], nodes.dz[j + 2], h, (x - j * h) / h)
+    return z, dz
+  end
+  local za, da = at(a)
+  pts[1] = { 0, za, da }
+  local j0 = math.floor(a / h) + 1
+  for j = j0, n do
+    local x = j * h
+    if x >= b - 1e-9 * h then break end
+    if x > a + 1e-9 * h then pts[#pts + 1] = { x - a, nodes.z[j + 1], nodes.dz[j + 1] } end
+  end
+  local zb, db = at(b)
+  pts[#pts + 1] = { b - a, zb, db }
+  local tilt = (zb - za) / (b - a)
+  local pieces = {}
+  for i = 1, #pts - 1 do
+    local p, q = pts[i], pts[i + 1]
+    pieces[i] = { p[1], q[1], CUBIC, p[2] - za - tilt * p[1], p[3] - tilt, q[2] - za - tilt * q[1], q[3] - tilt }
+  end
+  return pieces
+end
+
+function vocabulary.iso8608(t)
+  local what = "iso8608{}"
+  check_fields(t, set("class", "gd0", "length", "seed", "waviness", "band", "dx", "track", "coherence", "from", "to"), what)
+  local rough = require "hd.roughness"
+  local gd0
+  if t.class ~= nil and t.gd0 ~= nil then die("iso8608{}: give class or gd0, not both") end
+  if t.class ~= nil then
+    gd0 = type(t.class) == "string" and rough.class_gd0(t.class) or nil
+    if not gd0 then die("iso8608{}: unknown ISO 8608 class '%s' (A, B, C, D, E, F, G or H)", tostring(t.class)) end
+  elseif t.gd0 ~= nil then
+    gd0 = num(t, "gd0", what, { positive = true })
+  else
+    die("iso8608{}: class = \"A\"..\"H\" (or gd0 = G_d(0.1 cycles/m) in m^3) is required")
+  end
+  local L = num(t, "length", what, { positive = true })
+  local seed = t.seed == nil and 1 or t.seed
+  if math.type(seed) ~= "integer" and not (type(seed) == "number" and seed == math.floor(seed)) or seed < 0 or seed > 4294967295 then
+    die("iso8608{}: seed must be a whole number from 0 to 4294967295, got %s", tostring(seed))
+  end
+  local w = num(t, "waviness", what, { positive = true, default = 2.0 })
+  local band = t.band or { math.max(0.011, 1 / L), 2.83 }
+  if type(band) ~= "table" or type(band[1]) ~= "number" or type(band[2]) ~= "number" or not (band[1] > 0) or not (band[2] > band[1]) then
+    die("iso8608{}: band must be {lo, hi} in cycles/m with 0 < lo < hi")
+  end
+  local dx = num(t, "dx", what, { positive = true, default = 1 / (8 * band[2]) })
+  local B = num(t, "track", what, { nonneg = true, default = 1.5 })
+  local coh = t.coherence or "isotropic"
+  if coh ~= "isotropic" and coh ~= "independent" and coh ~= "identical" then
+    die("iso8608{}: coherence must be 'isotropic', 'independent' or 'identical', got '%s'", tostring(coh))
+  end
+  local a = num(t, "from", what, { nonneg = true, default = 0 })
+  local b = num(t, "to", what, { positive = true, default = L })
+  if not (a < b) or b > L then die("iso8608{}: from (%g) and to (%g) must satisfy 0 <= from < to <= length (%g)", a, b, L) end
+  local ok, nodes = pcall(roughness_nodes, { gd0 = gd0, waviness = w, length = L, n_lo = band[1], n_hi = band[2], dx = dx,
+    track = B, coherence = coh, seed = math.tointeger(seed) })
+  if not ok then die("iso8608{}: %s", tostring(nodes)) end
+  -- the tracks of a part are built once (tracks are never changed after)
+  local pkey = string.format("%.17g|%.17g", a, b)
+  nodes.parts = nodes.parts or {}
+  local part = nodes.parts[pkey]
+  if not part then
+    part = { right = track(roughness_track(nodes.right, nodes.n, L, a, b), b - a),
+             left = track(roughness_track(nodes.left, nodes.n, L, a, b), b - a) }
+    nodes.parts[pkey] = part
+  end
+  return setmetatable({ left = part.left, right = part.right, two_tracks = true, kind = "iso8608" }, Road)
+end
+
 local function shift_pieces(pieces, d)
   local out = {}
   for i, p in ipairs(pieces) do
@@ -314,6 +430,55 @@ local function concat_tracks(list, gaps)
   return track(pieces, x, closed and humps or nil, #list == 1 and list[1].thesis or nil)
 end
 
+-- Lateral bands.  A road whose height varies across the lane has
+-- lanes = {cuts = {y1 < y2 < ...}, tracks = {t0, t1, ...}}: band i covers
+-- [cuts[i-1], cuts[i]) (from -inf, to +inf) and has track tracks[i].  Any
+-- other road is the two bands of its tracks: right below y = 0, left from it.
+local function lanes_of(r)
+  return r.lanes or { cuts = { 0 }, tracks = { r.right, r.left } }
+end
+
+-- The band holding y (just below y with below = true: y = -0 is right).
+local function band_index(lanes, y, below)
+  local i = 1
+  for k, c in ipairs(lanes.cuts) do
+    if (below and y > c) or (not below and y >= c) then i = k + 1 end
+  end
+  return i
+end
+
+local function track_at(r, y)
+  local l = lanes_of(r)
+  return l.tracks[band_index(l, y)]
+end
+
+-- Bands for sorted cuts, each band's track made by fn(a y inside it).
+local function lanes_from_cuts(cuts, fn)
+  local dedup = {}
+  for _, c in ipairs(cuts) do
+    if #dedup == 0 or c > dedup[#dedup] then dedup[#dedup + 1] = c end
+  end
+  local tracks = {}
+  for i = 1, #dedup + 1 do
+    local y
+    if i == 1 then y = dedup[1] - 1
+    elseif i == #dedup + 1 then y = dedup[#dedup] + 1
+    else y = 0.5 * (dedup[i - 1] + dedup[i]) end
+    tracks[i] = fn(y)
+  end
+  return { cuts = dedup, tracks = tracks }
+end
+
+-- The bands of roads laid one after another: every cut of any of them.
+local function combine_lanes(roads, fn)
+  local cuts = {}
+  for _, r in ipairs(roads) do
+    for _, c in ipairs(lanes_of(r).cuts) do cuts[#cuts + 1] = c end
+  end
+  table.sort(cuts)
+  return lanes_from_cuts(cuts, fn)
+end
+
 function vocabulary.sequence(t)
   if type(t) ~= "table" or #t == 0 then die("sequence{a, b, ...} takes a list of roads") end
   for k in pairs(t) do
@@ -328,12 +493,25 @@ function vocabulary.sequence(t)
     gaps[i] = g
   end
   local left, right = {}, {}
+  local two, lateral = nil, false
   for i, r in ipairs(t) do
     if getmetatable(r) ~= Road then die("sequence{}: item %d is not a road", i) end
     left[i], right[i] = r.left, r.right
+    two = two or r.two_tracks
+    lateral = lateral or r.lanes ~= nil
   end
-  return setmetatable({ left = concat_tracks(left, gaps), right = concat_tracks(right, gaps),
-                        tire_radius = t[1].tire_radius }, Road)
+  local out = setmetatable({ left = concat_tracks(left, gaps), right = concat_tracks(right, gaps),
+                             tire_radius = t[1].tire_radius, two_tracks = two }, Road)
+  if lateral then
+    -- every lateral band of every item, each band the items' tracks there in turn
+    out.lanes = combine_lanes(t, function(y)
+      local list = {}
+      for i, r in ipairs(t) do list[i] = track_at(r, y) end
+      return concat_tracks(list, gaps)
+    end)
+    out.left, out.right = out.lanes.tracks[band_index(out.lanes, 0)], out.lanes.tracks[band_index(out.lanes, -0.0, true)]
+  end
+  return out
 end
 
 function vocabulary.tracks(t)
@@ -342,8 +520,66 @@ function vocabulary.tracks(t)
   if getmetatable(l) ~= Road or getmetatable(r) ~= Road then die("tracks{}: left and right must be roads") end
   local lo = num(t, "left_offset", "tracks{}", { default = 0 })
   local ro = num(t, "right_offset", "tracks{}", { default = 0 })
-  return setmetatable({ left = shift_track(l.left, lo), right = shift_track(r.right, ro),
-                        tire_radius = l.tire_radius or r.tire_radius, two_tracks = true }, Road)
+  local out = setmetatable({ left = shift_track(l.left, lo), right = shift_track(r.right, ro),
+                             tire_radius = l.tire_radius or r.tire_radius, two_tracks = true }, Road)
+  if l.lanes or r.lanes then
+    -- y >= 0 from the left road's bands, y < 0 from the right road's
+    local cuts = { 0 }
+    for _, c in ipairs(lanes_of(r).cuts) do if c < 0 then cuts[#cuts + 1] = c end end
+    for _, c in ipairs(lanes_of(l).cuts) do if c > 0 then cuts[#cuts + 1] = c end end
+    table.sort(cuts)
+    out.lanes = lanes_from_cuts(cuts, function(y)
+      if y < 0 then return shift_track(track_at(r, y), ro) end
+      return shift_track(track_at(l, y), lo)
+    end)
+    out.left, out.right = out.lanes.tracks[band_index(out.lanes, 0)], out.lanes.tracks[band_index(out.lanes, -0.0, true)]
+  end
+  return out
+end
+
+-- cushion{n =, height =, width =, length =, ramp = 8 height, offset = 0,
+-- lane = 3.5, gap = 1}: n speed cushions one after the other (gap edge to
+-- edge along the road), each `length` long (its ramps included) with on
+-- and off ramps `ramp` long (1:8 by default) and a flat top between, and
+-- `width` wide across the road with vertical sides, its middle `offset` m
+-- left of the vehicle's centreline (y = 0 of the model; negative: right).
+-- The lane is `lane` wide, centred on the vehicle's path; a cushion must
+-- lie within it.  A wheel reads the cushion's profile where it is on the
+-- cushion and the flat road where it is not (a tyre of width w, cases{}'s
+-- tire_width, reads the mean over its tread: the fraction of the tread on
+-- the cushion).
+function vocabulary.cushion(t)
+  local what = "cushion{}"
+  check_fields(t, set("n", "height", "width", "length", "ramp", "offset", "lane", "gap"), what)
+  local n = count(t, what)
+  local h = num(t, "height", what, { positive = true })
+  local w = num(t, "width", what, { positive = true })
+  local L = num(t, "length", what, { positive = true })
+  local a = num(t, "ramp", what, { positive = true, default = 8 * h })
+  local off = num(t, "offset", what, { default = 0 })
+  local lane = num(t, "lane", what, { positive = true, default = 3.5 })
+  local S = num(t, "gap", what, { nonneg = true, default = 1.0 })
+  if 2 * a > L then
+    die("cushion{}: its ramps (2 x %g m%s) are longer than the cushion (%g m): give a longer length or a shorter ramp",
+      a, t.ramp == nil and ", 1:8 by default" or "", L)
+  end
+  if w >= lane then die("cushion{}: a cushion %g m wide is as wide as the lane (%g m) or wider: that is a hump, or a wider lane", w, lane) end
+  if math.abs(off) + w / 2 > lane / 2 + 1e-12 then
+    die("cushion{}: the cushion (%g m wide at offset %g m) reaches beyond the lane (%g m wide, centred on the vehicle)", w, off, lane)
+  end
+  local b = L - 2 * a
+  local pieces = train(n, L, S, function(x)
+    local ps = { { x, x + a, LINE, 0, h / a, 0, 0 } }
+    if b > 0 then ps[#ps + 1] = { x + a, x + a + b, LINE, h, 0, 0, 0 } end
+    ps[#ps + 1] = { x + a + b, x + L, LINE, h, -h / a, 0, 0 }
+    return ps
+  end)
+  local on = track(pieces, n * L + (n - 1) * S)
+  local flat = track({}, on.length)
+  local lanes = { cuts = { off - w / 2, off + w / 2 }, tracks = { flat, on, flat } }
+  local r = setmetatable({ lanes = lanes, kind = "cushion", two_tracks = true }, Road)
+  r.left, r.right = lanes.tracks[band_index(lanes, 0)], lanes.tracks[band_index(lanes, -0.0, true)]
+  return r
 end
 
 -- Evaluate a road expression; errors name the expression.  read_file is
@@ -466,16 +702,286 @@ local function input_track(tr, input, R)
   die("--input must be thesis, point or envelope, got '%s'", tostring(input))
 end
 
+-- Value and slope of a piece at s (src/road.c's formulas).
+local function piece_eval(p, s)
+  local k, c0, c1, c2, c3 = p[3], p[4], p[5], p[6], p[7]
+  if k == LINE then return c0 + c1 * (s - p[1]), c1
+  elseif k == ARC then
+    local x = s - c0
+    local q = c2 * c2 - x * x
+    local r = q > 0 and math.sqrt(q) or 0
+    if r > 0 then return c1 + c3 * r, -c3 * x / r end
+    return c1, (x > 0 and -c3 or c3) * math.huge
+  elseif k == SINE then
+    local a = c1 * (s - p[1]) + c3
+    return c0 * math.sin(a) + c2, c0 * c1 * math.cos(a)
+  end
+  return hermite(c0, c1, c2, c3, p[2] - p[1], (s - p[1]) / (p[2] - p[1]))
+end
+
+-- Piece p on [a, b] inside it, times f: the same function (exactly).
+local function restrict(p, a, b, f)
+  local k = p[3]
+  if k == LINE then return { a, b, LINE, f * (p[4] + p[5] * (a - p[1])), f * p[5], 0, 0 }
+  elseif k == ARC then return { a, b, ARC, p[4], f * p[5], p[6], f * p[7] }
+  elseif k == SINE then return { a, b, SINE, f * p[4], p[5], f * p[6], p[7] + p[5] * (a - p[1]) }
+  end
+  local za, da = piece_eval(p, a)
+  local zb, db = piece_eval(p, b)
+  return { a, b, CUBIC, f * za, f * da, f * zb, f * db }
+end
+
+local function is_zero(p) return p[3] == LINE and p[4] == 0 and p[5] == 0 end
+
+local function same_function(p, q)
+  for i = 3, 7 do if p[i] ~= q[i] then return false end end
+  return true
+end
+
+-- The piece of a contiguous list holding s (inside its span), or nil.
+local function piece_holding(pieces, s)
+  local lo, hi = 1, #pieces
+  if hi == 0 or s < pieces[1][1] or s > pieces[hi][2] then return nil end
+  while lo < hi do
+    local mid = (lo + hi) // 2
+    if s <= pieces[mid][2] then hi = mid else lo = mid + 1 end
+  end
+  return pieces[lo]
+end
+
+-- sum_k w_k z_k(s) on [a, b] as cubic Hermite pieces through its exact
+-- values and slopes, split until within 1e-9 m at three inner points.
+local function approximate_sum(parts, a, b, out)
+  local function f(s)
+    local z, dz = 0, 0
+    for _, q in ipairs(parts) do
+      local v, d = piece_eval(q[1], s)
+      z, dz = z + q[2] * v, dz + q[2] * d
+    end
+    return z, dz
+  end
+  local function cell(x0, x1, depth)
+    local z0, d0 = f(x0)
+    local z1, d1 = f(x1)
+    if d0 ~= d0 or d1 ~= d1 or math.abs(d0) == math.huge or math.abs(d1) == math.huge then
+      die("a tyre's tread spans two roads of different shape where one has a vertical tangent (x = %g m): " ..
+        "give tire_width = 0 or an envelope input", x0)
+    end
+    local fine = true
+    for _, t in ipairs({ 0.25, 0.5, 0.75 }) do
+      local want = f(x0 + t * (x1 - x0))
+      if math.abs(hermite(z0, d0, z1, d1, x1 - x0, t) - want) > 1e-9 then fine = false end
+    end
+    if fine or depth >= 30 then out[#out + 1] = { x0, x1, CUBIC, z0, d0, z1, d1 }
+    else
+      local m = 0.5 * (x0 + x1)
+      cell(x0, m, depth + 1)
+      cell(m, x1, depth + 1)
+    end
+  end
+  cell(a, b, 0)
+end
+
+-- The weighted sum of wheel-input pieces parts = {{pieces, weight}, ...}
+-- (the mean height under a tyre's tread over the bands it spans): exact
+-- where the pieces allow (one piece, the same function, lines and cubics),
+-- else cubic Hermite within 1e-9 m.  Returns the pieces and where they
+-- start (math.huge: none).
+local function mix_pieces(parts)
+  local cuts = {}
+  for _, q in ipairs(parts) do
+    for _, p in ipairs(q[1]) do cuts[#cuts + 1] = p[1]; cuts[#cuts + 1] = p[2] end
+  end
+  table.sort(cuts)
+  local out = {}
+  local prev
+  for _, c in ipairs(cuts) do
+    if prev ~= nil and c > prev then
+      local a, b, m = prev, c, 0.5 * (prev + c)
+      local terms, tw = {}, 0
+      for _, q in ipairs(parts) do
+        local p = piece_holding(q[1], m)
+        if p and not is_zero(p) then terms[#terms + 1] = { restrict(p, a, b, 1), q[2] }; tw = tw + q[2] end
+      end
+      if #terms == 0 then out[#out + 1] = flat_piece(a, b)
+      else
+        local all_same, linear = true, true
+        for _, t in ipairs(terms) do
+          if not same_function(t[1], terms[1][1]) then all_same = false end
+          if t[1][3] ~= LINE and t[1][3] ~= CUBIC then linear = false end
+        end
+        if all_same then out[#out + 1] = restrict(terms[1][1], a, b, tw)
+        elseif linear then
+          local h = { 0, 0, 0, 0 }
+          for _, t in ipairs(terms) do
+            local za, da = piece_eval(t[1], a)
+            local zb, db = piece_eval(t[1], b)
+            h[1], h[2], h[3], h[4] = h[1] + t[2] * za, h[2] + t[2] * da, h[3] + t[2] * zb, h[4] + t[2] * db
+          end
+          out[#out + 1] = { a, b, CUBIC, h[1], h[2], h[3], h[4] }
+        else
+          approximate_sum(terms, a, b, out)
+        end
+      end
+    end
+    prev = c
+  end
+  while #out > 0 and is_zero(out[#out]) do out[#out] = nil end
+  local first = 1
+  while first <= #out and is_zero(out[first]) do first = first + 1 end
+  if first > 1 then out = table.move(out, first, #out, 1, {}) end
+  return out, #out > 0 and out[1][1] or math.huge
+end
+
+-- The lateral position y of each road input of a model at parameter values.
+function M.input_lateral(model, values)
+  local ys = {}
+  for j, r in ipairs(model.inputs) do ys[j] = r.y:eval(values) end
+  return ys
+end
+
+-- Whether the road's height varies across the lane beyond its two
+-- tracks (then a case's road is built for its model's inputs).
+function M.lateral(desc) return desc.lanes ~= nil end
+
+-- The tread width of each of n inputs from tire_width: nil (0, a line
+-- contact), one width for every input, or a list of one per input (a
+-- bus's single front tyres and twin rear ones), each a non-negative
+-- number of metres.
+function M.tread_widths(w, n)
+  local list = {}
+  if type(w) == "table" then
+    if #w ~= n then die("tire_width: a list of %d widths for a model with %d road inputs (give one per input, or one number)", #w, n) end
+    for j = 1, n do list[j] = w[j] end
+  else
+    for j = 1, n do list[j] = w or 0 end
+  end
+  for j, x in ipairs(list) do
+    if type(x) ~= "number" or not (x >= 0) or x == math.huge then
+      die("tire_width must be a non-negative number of metres%s, got %s", type(w) == "table" and (" (input " .. j .. ")") or "",
+        tostring(x))
+    end
+  end
+  return list
+end
+
+-- A road built for each of a model's inputs (lateral positions input_y,
+-- tyre widths tire_width: M.tread_widths): each input reads the band under it, or the mean
+-- over its tread of the bands the tread spans.  The road's own two tracks
+-- (road:eval, the legacy `profile` columns) are the bands at y = +-0, and
+-- they take part in the time origin, so a vehicle straddling a centred
+-- cushion keeps the origin of one that climbs it.
+local function build_for_inputs(desc, input, R, opts)
+  local lanes = desc.lanes
+  local widths = M.tread_widths(opts.tire_width, #opts.input_y)
+  local cache = {}
+  -- each band's wheel input built once, in C, where its description puts it
+  local function band(i)
+    local b = cache[i]
+    if not b then
+      local d = input_track(lanes.tracks[i], input, R)
+      local pieces, err = {}, 0
+      if d then pieces, err = sim.profile(d) end
+      b = { pieces = pieces, err = err }
+      cache[i] = b
+    end
+    return b
+  end
+  local nb = #lanes.cuts + 1
+  local inputs, err = {}, 0
+  for j, y in ipairs(opts.input_y) do
+    local parts = {}
+    local w = widths[j]
+    if w > 0 then
+      local lo, hi = y - w / 2, y + w / 2
+      for i = 1, nb do
+        local a = i == 1 and -math.huge or lanes.cuts[i - 1]
+        local b = i == nb and math.huge or lanes.cuts[i]
+        local overlap = math.min(hi, b) - math.max(lo, a)
+        if overlap > 0 then parts[#parts + 1] = { band(i), overlap / w } end
+      end
+    else
+      parts[1] = { band(band_index(lanes, y)), 1 }
+    end
+    local pieces
+    if #parts == 1 then pieces = parts[1][1].pieces
+    else
+      local list = {}
+      for k, q in ipairs(parts) do list[k] = { q[1].pieces, q[2] } end
+      pieces = mix_pieces(list)
+    end
+    for _, q in ipairs(parts) do err = math.max(err, q[1].err) end
+    inputs[j] = { pieces = pieces }
+  end
+  local lb, rb = band(band_index(lanes, 0)), band(band_index(lanes, -0.0, true))
+  -- C aligns all of them together (the tracks take part in the origin)
+  local road, info = sim.road { left = { pieces = lb.pieces }, right = { pieces = rb.pieces }, inputs = inputs }
+  info.envelope_error = math.max(info.envelope_error, err, lb.err, rb.err)
+  return road, info
+end
+
 -- Build the C road for an input model.  opts.tire_radius overrides the
--- road's.  Returns the road (s = 0 where the first wheel input leaves 0)
--- and info {origin (the front wheel's x then), length, envelope_error}.
+-- road's; for a road whose height varies across the lane, opts.input_y
+-- (the model's inputs' lateral positions, M.input_lateral) and
+-- opts.tire_width build it for those inputs.  Returns the road (s = 0
+-- where the first wheel input leaves 0) and info {origin (the front
+-- wheel's x then), length, envelope_error}.
 function M.build(desc, input, opts)
   opts = opts or {}
   input = input or "thesis"
   local R = opts.tire_radius or desc.tire_radius
+  if desc.lanes and opts.input_y then return build_for_inputs(desc, input, R, opts) end
   local left = input_track(desc.left, input, R)
   local right = input_track(desc.right, input, R)
   return sim.road { left = left, right = right }
+end
+
+-- The road of a model: desc built for the model's inputs at parameter
+-- values `values` (for a road varying across the lane, at their lateral
+-- positions and opts.tire_width; opts.tire_radius as in M.build), with the
+-- model's handle and parameter vector; the model's parameter checks are run
+-- once here, so a failure gives the model's own message ("WHAT: parameter
+-- check failed: ...").  Returns {road, info, handle, params, wheelbase,
+-- model}.
+function M.for_model(desc, input, opts, model, values, what)
+  local runtime = require "hd.runtime"
+  local handle, pv = runtime.generated(model), runtime.param_vector(model, values)
+  local build = { tire_radius = opts.tire_radius }
+  if desc.lanes then
+    build.input_y = M.input_lateral(model, values)
+    build.tire_width = opts.tire_width or 0
+  end
+  local croad, info = M.build(desc, input, build)
+  local ok, err = pcall(sim.inputs, handle, pv, croad, 1, 0)
+  if not ok then
+    local k = math.tointeger(tonumber(tostring(err):match("parameter check (%d+) failed")))
+    local why = k and (handle:info().check_messages or {})[k]
+    die("%s: %s", what, why and ("parameter check failed: " .. why) or (tostring(err):gsub("^[^:]*:%d+: ", "")))
+  end
+  local lo, hi = math.huge, -math.huge
+  for _, r in ipairs(model.inputs) do
+    local x = r.x:eval(values)
+    lo, hi = math.min(lo, x), math.max(hi, x)
+  end
+  return { road = croad, info = info, handle = handle, params = pv, model = model,
+           wheelbase = hi > lo and hi - lo or 0 }
+end
+
+-- Every wheel input of a model (fit: M.for_model) over its road against
+-- time, as the simulator computes them: the header {"t_s", "x_m",
+-- "<input>_m", ...} and n rows over [0, T] s at speed v m/s.
+function M.model_profile(fit, v, T, n)
+  local header = { "t_s", "x_m" }
+  for j, r in ipairs(fit.model.inputs) do header[j + 2] = r.name .. "_m" end
+  local rows = {}
+  for k = 0, n - 1 do
+    local t = k == n - 1 and T or k * (T / (n - 1))
+    local u = sim.inputs(fit.handle, fit.params, fit.road, v, t)
+    local row = { t, fit.info.origin + v * t }
+    for j = 1, #fit.model.inputs do row[j + 2] = u[j] end
+    rows[k + 1] = row
+  end
+  return header, rows
 end
 
 M.vocabulary = vocabulary

@@ -13,6 +13,8 @@
 --     set = function(c) return {beta_k = 2} end, -- parameter overrides (table or function)
 --     input = "thesis", window = "thesis", units = "g", standards = false,
 --     weighting = "Wk", tire_radius = nil, outputs = {"a_driver", "a_body"},
+--     tire_width = 0,   -- m: a tyre's tread, on roads varying across the lane (cushion{});
+--                       -- or a list, one per road input (twin rear tyres)
 --     solver = {stepper = "rkck", rtol = 1e-6},
 --   }
 --   res.rows: one row per case, in order: the varied values, then the
@@ -112,27 +114,39 @@ end
 
 -- A key for a road description and input (roads are built once per key):
 -- the numbers as their 8 bytes (exact, and far cheaper than decimal text;
--- the key is only compared and hashed).  Formats by piece length, once.
+-- the key is only compared and hashed), each pack after its count.  A
+-- track's bytes are made once per track (tracks are never changed).
 local pack_formats = setmetatable({}, { __index = function(t, n)
   local f = "<" .. string.rep("d", n)
   t[n] = f
   return f
 end })
+local track_texts = setmetatable({}, { __mode = "k" })
+local function track_text(tr)
+  local t = track_texts[tr]
+  if not t then
+    -- (the numbers in packs few enough to unpack)
+    local parts, flat = {}, {}
+    local function flush()
+      parts[#parts + 1] = string.pack("<I4", #flat) .. string.pack(pack_formats[#flat], table.unpack(flat))
+      flat = {}
+    end
+    for _, p in ipairs(tr.pieces) do
+      if #flat > 4096 then flush() end
+      table.move(p, 1, #p, #flat + 1, flat)
+    end
+    if #flat > 0 then flush() end
+    t = table.concat(parts)
+    track_texts[tr] = t
+  end
+  return t
+end
 local function road_key(desc, input, R)
   local parts = { input, string.pack("<d", R or -1) }
   for _, side in ipairs({ "left", "right" }) do
     local tr = desc[side]
     parts[#parts + 1] = side
-    -- (a track's numbers in one pack where they are few enough to unpack)
-    local flat, pieces = {}, tr.pieces
-    for _, p in ipairs(pieces) do
-      if #flat > 4096 then
-        parts[#parts + 1] = string.pack(pack_formats[#flat], table.unpack(flat))
-        flat = {}
-      end
-      table.move(p, 1, #p, #flat + 1, flat)
-    end
-    if #flat > 0 then parts[#parts + 1] = string.pack(pack_formats[#flat], table.unpack(flat)) end
+    if #tr.pieces > 0 then parts[#parts + 1] = track_text(tr) end
     if tr.thesis then
       local d = tr.thesis
       parts[#parts + 1] = string.pack("<ddddd", d.n, d.height, d.gap, d.tire_radius or -1, d.offset or 0)
@@ -152,6 +166,19 @@ local function overrides_key(overrides)
     names[i] = k .. "=" .. (type(v) == "number" and string.pack("<d", v) or tostring(v))
   end
   return table.concat(names, "\1")
+end
+
+-- The rest of a lateral road's key: its bands, the model's inputs'
+-- lateral positions and the tyre width.
+local function lanes_text(desc, build)
+  local parts = { "lanes" }
+  for i, tr in ipairs(desc.lanes.tracks) do
+    parts[#parts + 1] = string.format("%.17g", desc.lanes.cuts[i] or math.huge)
+    parts[#parts + 1] = track_text(tr)
+  end
+  for _, y in ipairs(build.input_y) do parts[#parts + 1] = string.format("%.17g", y) end
+  for _, w in ipairs(road.tread_widths(build.tire_width, #build.input_y)) do parts[#parts + 1] = string.format("w%.17g", w) end
+  return "," .. table.concat(parts, ",")
 end
 
 -- Shards (`run --shard I/N`).  Every shard runs the whole script and
@@ -327,9 +354,16 @@ function M.run_cases(ctx, spec)
     local R = value_of(spec.tire_radius, c, nil)
     -- the radius the build uses (the case's, else the road's) is part of the key
     local key = road_key(desc, input, R or desc.tire_radius)
+    local build = { tire_radius = R }
+    if road.lateral(desc) then
+      -- a road varying across the lane is built for this model's inputs
+      build.input_y = road.input_lateral(model, values)
+      build.tire_width = value_of(spec.tire_width, c, 0)
+      key = key .. lanes_text(desc, build)
+    end
     local croad = roads[key]
     if not croad then
-      croad = road.build(desc, input, { tire_radius = R })
+      croad = road.build(desc, input, build)
       roads[key] = croad
       road_pieces[croad] = croad:count()
       -- once per kind of note in the whole study, not once per gap
@@ -428,7 +462,7 @@ function M.run_cases(ctx, spec)
     local filled = {}
     local function start(c0)
       local c1 = math.min(#todo, c0 + M.CHUNK - 1)
-      return sim.start { model = g.handle, cases = table.move(todo, c0, c1, 1, {}), solver = solver,
+      return (ctx.pool_start or sim.start) { model = g.handle, cases = table.move(todo, c0, c1, 1, {}), solver = solver,
                          threads = ctx.threads, progress = ctx.progress and total > 1, progress_base = c0 - 1,
                          progress_total = #todo, progress_t0 = t0 }
     end
@@ -707,6 +741,8 @@ function M.run(path, opts)
     dir = path:match("^(.*)/[^/]+$") or ".",
   }
   sys.mkdir_p(ctx.out)
+  -- inside optimize{} the pool runs of a batch's objectives are merged
+  ctx.pool_start = require("hd.optimize").pool_start
   ctx.figure_path = function(name) return output_file(ctx, name) end
   if opts.shard then
     ctx.shard = { i = opts.shard[1], n = opts.shard[2], loads = {}, owned = 0 }
@@ -770,6 +806,24 @@ function M.run(path, opts)
     if type(p) ~= "table" then die("profile{...} takes a table") end
     local desc = p.road
     local R = p.tire_radius
+    if p.model ~= nil then
+      -- every input of a model: t_s, x_m and a column per input (m)
+      if type(p.model) ~= "string" then die("profile{}: model must be a model name or file") end
+      local model = models.load(ctx.model_path(p.model))
+      local fit = road.for_model(desc, p.input or "thesis", { tire_radius = R, tire_width = p.tire_width }, model,
+        derive.values(model, p.set or {}), "profile{model = " .. p.model .. "}")
+      local v = (p.speed or 20) / 3.6
+      local T = p.window or (fit.road:length() + fit.wheelbase) / v + 0.2
+      local header, rows = road.model_profile(fit, v, T, math.floor(T * (p.rate or 2000) + 0.5) + 1)
+      local list, units = {}, {}
+      for k, r in ipairs(rows) do
+        local row = {}
+        for j, h in ipairs(header) do row[h] = r[j] end
+        list[k] = row
+      end
+      for _, h in ipairs(header) do units[h] = h == "t_s" and "s" or "m" end
+      return results(list, header, units)
+    end
     local croad, info = road.build(desc, p.input or "thesis", { tire_radius = R })
     local v = (p.speed or 20) / 3.6
     local L = p.wheelbase or sim.thesis.wheelbase
@@ -808,6 +862,11 @@ function M.run(path, opts)
   vocab.csv = function(name, res, columns) return write_csv(ctx, name, res, columns) end
   vocab.mat = function(name, res, columns) return write_mat(ctx, name, res, columns) end
   vocab.figure = function(f) return figure(ctx, f) end
+  -- optimize{...}: src/lua/optimize.lua
+  vocab.optimize = function(spec)
+    return require("hd.optimize").run(ctx, spec, { results = results, figure = vocab.figure,
+      csv = function(name, res) return write_csv(ctx, name, res) end })
+  end
   vocab.section = function(s)
     if type(s) ~= "table" or type(s.id) ~= "string" then die("section{id=, ...} needs an id") end
     ctx.sections[#ctx.sections + 1] = s
@@ -877,7 +936,7 @@ function M.run(path, opts)
   -- figures still drawing are finished (a failed study leaves no gnuplot
   -- writing on after it)
   if not ok then pcall(plot.finish, ctx.jobs) end
-  if not ok and ctx.shard and not status.is_interrupt(err) then
+  if not ok and ctx.shard and not status.is_interrupt(err) and not (type(err) == "table" and err.fatal) then
     -- the script stopped on another shard's placeholder rows (or a bug):
     -- the shard keeps what it computed and the merge computes the rest
     ctx.shard.stopped = type(err) == "table" and err.message or tostring(err)

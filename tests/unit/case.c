@@ -174,6 +174,20 @@ int main(void)
   hd_case_run(&win, ws, &fail);
   tap_ok(fail.status == HD_EINPUT && strstr(fail.message, "bad case") != NULL && all_nan(&fail),
          "one sample is not a window: HD_EINPUT (%s)", fail.message);
+  /* a road built for another model's inputs (a cushion for the car, 4
+     inputs, given to the quarter car's 1) */
+  hd_road other;
+  hd_road_init(&other);
+  other.inputs = calloc(4, sizeof *other.inputs);
+  other.n_inputs = 4;
+  for (int j = 0; j < 4; j++)
+    hd_profile_init(&other.inputs[j]);
+  hd_case_spec misfit = s;
+  misfit.road = &other;
+  hd_case_run(&misfit, ws, &fail);
+  tap_ok(fail.status == HD_EINPUT && strstr(fail.message, "built for a model with 4 inputs, not 1") != NULL && all_nan(&fail),
+         "a road built for another model's inputs: HD_EINPUT (%s)", fail.message);
+  hd_road_free(&other);
   hd_case_run(&s, ws, &fail);
   tap_ok(fail.status == HD_OK && same_values(&fail, &res), "a result reused after failures is whole again");
 
