@@ -37,6 +37,11 @@ static lmodel *push_model(lua_State *L, const hd_model_type *t)
   return m;
 }
 
+void hd_lsim_push_model(lua_State *L, const hd_model_type *t)
+{
+  push_model(L, t);
+}
+
 const hd_model_type *hd_lsim_model(lua_State *L, int idx)
 {
   lmodel *m = luaL_checkudata(L, idx, HD_MODEL_MT);
@@ -233,6 +238,7 @@ static int l_eval(lua_State *L)
     return check > 0 ? luaL_error(L, "parameter check %d failed", check) : luaL_error(L, "out of memory");
   t->rhs(x, u, ud, m.w, f);
   t->outputs(x, u, ud, m.w, y);
+  memset(J, 0, (size_t)n * (size_t)n * sizeof *J); /* (the model writes its pattern only) */
   t->jacobian(x, u, ud, udd, m.w, J, ft);
   t->state_accel(x, u, ud, udd, m.w, f, xdd);
   hd_model_free(&m);

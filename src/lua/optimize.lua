@@ -105,11 +105,21 @@ end
 -- Coroutines running objectives: their cases{} calls yield here.
 local drivers = setmetatable({}, { __mode = "k" })
 
--- The pool run of a cases{} call (study.lua's ctx.pool_run): inside an
+-- A pool run of a cases{} call (pool_start's synchronous twin): inside an
 -- objective of a batch, handed to the batch's driver; otherwise run now.
 function M.pool_run(args)
   if drivers[coroutine.running()] then return coroutine.yield(args) end
   return sim.run(args)
+end
+
+-- The same started now (study.lua's ctx.pool_start: a cases{} chunk runs
+-- while the previous one is read): a run whose wait() gives the results.
+-- Inside an objective the run is the batch driver's, asked for at wait().
+function M.pool_start(args)
+  if drivers[coroutine.running()] then
+    return { wait = function() return coroutine.yield(args) end }
+  end
+  return sim.start(args)
 end
 
 -- Run fns (functions of no arguments) each in its own coroutine; the pool
