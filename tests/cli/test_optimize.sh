@@ -53,9 +53,10 @@ else nok "a 5 x 5 design first" "$T/p/points.csv"; fi
 # the best so far never increases
 if awk -F, 'NR > 2 && $3 > prev + 0 { bad = 1 } NR > 1 { prev = $3 } END { exit bad }' "$T/p/history.csv"; then ok "the history's best never increases"
 else nok "the history's best never increases" "$T/p/history.csv"; fi
-for f in conv.svg conv.png conv.gp conv.dat; do
+for f in conv.svg conv.gp conv.dat; do
   if [ -s "$T/p/$f" ]; then ok "convergence figure: $f"; else nok "convergence figure: $f"; fi
 done
+if [ ! -e "$T/p/conv.png" ]; then ok "convergence figure: no PNG unless asked (png = true)"; else nok "convergence figure: a PNG nobody asked for"; fi
 if grep -q 'logscale y' "$T/p/conv.gp"; then ok "convergence figure: a logarithmic axis for positive values"; else nok "convergence figure: log axis" "$T/p/conv.gp"; fi
 if grep -q 'optimize{} rosenbrock: converged after' "$T/p.log"; then ok "a note says how it ended"; else nok "a note says how it ended" "$T/p.log"; fi
 # the same seed, the same points; another seed, another design

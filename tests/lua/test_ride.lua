@@ -156,6 +156,42 @@ do
   T.ok(a < b and b > 0.05, string.format("the bump stop cuts the front compression from %.1f to %.1f mm", 1e3 * b, 1e3 * a))
 end
 
+-- the weighting on the samples (after integration) across the contacts'
+-- switches: where a one-sided tyre or the seat lands, the acceleration
+-- jumps, and the samples' cubic would smear it; the simulator takes both
+-- one-sided limits at each located switch (sim.c's note_switch).  The
+-- weighted metrics at the default tolerance are checked against the
+-- filters integrated with the model at a tight one (without the limits
+-- they were 1.7e-3 off at 10 km/h; the body's Wk peak at 60 km/h stays
+-- 2.8e-5 off even at rtol 1e-10, a residual of the weighting on the
+-- samples that this bound admits)
+do
+  local args = { "--road", "circular{n=2, height=0.10, tire_radius=0.381, gap=0}", "--input", "tandem",
+                 "--window", "passage", "--units", "si", "-j", "1" }
+  local spec = cases.from_args(args, model)
+  local chans = cases.channels(spec, { "a_driver", "a_body" }, "Wk")
+  local speeds = { 10, 30, 60 }
+  local post = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
+  spec.solver.channel_states, spec.solver.rtol, spec.solver.atol = 1, 1e-10, 1e-12
+  local ref = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
+  local worst, what, lifts = 0, "?", 0
+  for i = 1, #speeds do
+    for _, c in ipairs(post[i].contact) do lifts = lifts + (c.liftoffs or 0) end
+    for q = 1, #chans do
+      for k, v in pairs(ref[i].channels[q]) do
+        local x = post[i].channels[q][k]
+        if k ~= "jerk_exact" and x and math.abs(v) > 1e-9 then
+          local d = math.abs(x - v) / math.abs(v)
+          if d > worst then worst, what = d, string.format("%s of channel %d at %g km/h", k, q, speeds[i]) end
+        end
+      end
+    end
+  end
+  T.ok(lifts > 0 and worst < 5e-5, string.format(
+    "over contacts that lift off and land (%d lift-offs), the weighting on the samples is within 5e-5 of the filters integrated with the model at rtol 1e-10 (worst %.1e, %s)",
+    lifts, worst, what))
+end
+
 local _ = road
 local _d = derive
 return T.done()

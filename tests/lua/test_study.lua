@@ -133,4 +133,42 @@ T.raises(function() study.run_cases(ctx(1), { model = "quarter_car", road = one_
 T.raises(function() study.run_cases(ctx(1), { model = "nosuch", road = one_hump, vary = { { "speed", { 10 } } } }) end,
   "nosuch", "unknown model")
 
+-- sim.start: the same cases in the background, the same results as
+-- sim.run; a run's results are taken once; a run collected while in
+-- flight finishes first (no crash, no leak under the sanitizers)
+do
+  local qm = models.load("quarter_car")
+  local h = runtime.generated(qm)
+  local rd = road.build(road.parse("circular{n=2, height=0.1, gap=0.5, tire_radius=0.381}"), "thesis")
+  local function many()
+    local list = {}
+    for k = 1, 6 do list[k] = { road = rd, speed = 2 * k, t_end = 2, n_samples = 1002, metrics = { 1 } } end
+    return { model = h, cases = list, threads = 2 }
+  end
+  local sync = sim.run(many())
+  local run = sim.start(many())
+  local other = sim.start(many()) -- two in flight: each its own workspaces
+  local async, async2 = run:wait(), other:wait()
+  local same = #async == #sync and #async2 == #sync
+  for k = 1, #sync do
+    same = same and async[k].metrics[1].vdv == sync[k].metrics[1].vdv and async2[k].metrics[1].vdv == sync[k].metrics[1].vdv
+  end
+  T.ok(same, "sim.start + wait = sim.run, to the bit, with two runs in flight")
+  T.raises(function() run:wait() end, "taken already", "a run's results are taken once")
+  sim.start(many())
+  collectgarbage()
+  collectgarbage()
+  T.ok(true, "a run collected while in flight finishes first")
+end
+
+-- the report's figures are base64 data URIs, encoded in C: RFC 4648's vectors
+local b64 = require("hd.report").base64
+local vectors = { [""] = "", f = "Zg==", fo = "Zm8=", foo = "Zm9v", foob = "Zm9vYg==", fooba = "Zm9vYmE=",
+                  foobar = "Zm9vYmFy", ["\0\255\128"] = "AP+A" }
+local all = true
+for k, v in pairs(vectors) do all = all and b64(k) == v end
+T.ok(all, "base64 of RFC 4648's test vectors (and bytes 0, 255, 128)")
+local big = string.rep("<svg>\n", 100000)
+T.eq(#b64(big), 4 * math.ceil(#big / 3), "base64 of 700 kB has 4/3 of its length")
+
 os.exit(T.done())
