@@ -25,3 +25,20 @@ chrome_dom() {
     --disable-component-update --disable-sync --user-data-dir="$T/chrome" --virtual-time-budget="${3:-10000}" \
     --dump-dom "file://$(cd "$(dirname "$1")" && pwd)/$(basename "$1")" > "$2" 2>> "$T/chrome.err"
 }
+
+# wait_caught PID SIGNUM [SECONDS]: wait until process PID catches signal
+# SIGNUM (its SigCgt mask in /proc has the bit), so that a test's signal
+# comes once humpdyn's handler is in place, however slowly the machine
+# started it; returns 1 if it never does
+wait_caught() {
+  _i=0
+  while [ "$_i" -lt $((${3:-30} * 20)) ]; do
+    _m=$(sed -n 's/^SigCgt:[[:space:]]*//p' "/proc/$1/status" 2>/dev/null)
+    [ -n "$_m" ] || return 1
+    _lo=${_m#????????}
+    [ $(((0x$_lo >> ($2 - 1)) & 1)) -eq 1 ] && return 0
+    sleep 0.05
+    _i=$((_i + 1))
+  done
+  return 1
+}

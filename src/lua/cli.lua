@@ -373,7 +373,7 @@ local function metric_summary(model, spec, r, present, header, row, units)
 end
 
 command {
-  name = "simulate",
+  name = "simulate", interruptible = true,
   usage = "humpdyn simulate MODEL --road EXPR --speed KMH [--input thesis] [--window thesis|passage|SECONDS] [--rate HZ] [--driver OUTPUT] [--body OUTPUT] [--set NAME=VALUE]... [--csv FILE] [--mat FILE] [--metrics FILE]",
   summary = "one case's time series: inputs, coordinates, outputs (and with --units si the weighted signals); " ..
     "its metrics on stderr",
@@ -461,7 +461,7 @@ command {
 }
 
 command {
-  name = "sweep",
+  name = "sweep", interruptible = true,
   usage = "humpdyn sweep MODEL --road EXPR --speeds A:B[:STEP] [--input thesis] [--window thesis|passage|SECONDS] [--units g|si] [--driver OUTPUT] [--body OUTPUT] [--set NAME=VALUE]... [--csv FILE] [--mat FILE] [-j N]",
   summary = "the metrics of the driver and the body over a range of speeds, a row per speed",
   args = { 1, 1 },
@@ -1001,7 +1001,16 @@ function M.main(args)
     io.write(options.help(c))
     return status.OK
   end
-  return c.run(opts, pos)
+  if not c.interruptible then return c.run(opts, pos) end
+  -- SIGINT and SIGTERM are caught from the start of the command, not only
+  -- while its cases integrate: one that comes while the model loads or
+  -- the cases are built is seen by the run (it then runs none) and the
+  -- command ends as interrupted, writing nothing
+  sim.catch_interrupts(true)
+  local res = table.pack(pcall(c.run, opts, pos))
+  sim.catch_interrupts(false)
+  if not res[1] then error(res[2], 0) end
+  return table.unpack(res, 2, res.n)
 end
 
 M.commands = commands

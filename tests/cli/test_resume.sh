@@ -88,8 +88,10 @@ else nok "after SIGKILL the journalled chunks ($kept cases) resume, byte-identic
 # (one thread and 40 000 cases: tens of seconds on any machine)
 fg_signals "$H" sweep full_car_8dof --road 'circular{n=1, height=0.1, tire_radius=0.381}' --speeds 1:100:0.0025 -j 1 --csv "$T/sw.csv" > "$T/sw.log" 2>&1 &
 pid=$!
-sleep 1
-kill -0 $pid 2> /dev/null || nok "the sweep was still running when the signal came (it ended in under 1 s)"
+# the signal as soon as humpdyn catches it: while it loads the model and
+# builds its 40 000 cases (the command catches from its start)
+wait_caught $pid 2 || nok "the sweep never caught SIGINT"
+kill -0 $pid 2> /dev/null || nok "the sweep was still running when the signal came"
 kill -INT $pid
 wait $pid
 rc=$?
