@@ -23,6 +23,8 @@
 **   os.realpath(path) -> path | nil, message   os.exe_path() -> path | nil, message
 **   os.spawn({argv...} [, {cwd = dir, capture = true}]) -> exit status [, output]
 **       | -1, message
+**   os.start({argv...} [, {cwd = dir}]) -> pid | nil, message (runs on, in its
+**       own process group)   os.wait(pid) -> exit status | -1, message
 **   os.isatty(fd)   os.pid()   os.euid()   os.clock() -> monotonic wall time, CPU time (s)
 **
 ** Errors are plain messages naming the path (never a position in
@@ -449,43 +451,48 @@ static int l_isatty(lua_State *L)
   return 1;
 }
 
-/* spawn({argv...} [, {cwd = dir, capture = bool}]) -> exit status [,
-   output] (or -1 with a message): runs a program without a shell, so no
-   argument is ever reinterpreted; in the directory of a handle (fchdir
-   in the child: no path is resolved again), its standard output and
-   error captured and returned when capture.  A child killed by signal N
-   gives 128 + N. */
-static int l_spawn(lua_State *L)
+/* Start argv (the table at idx) without a shell, so no argument is ever
+   reinterpreted; options at oidx (a table, or 0): cwd = a directory
+   handle (fchdir in the child: no path is resolved again), capture
+   (standard output and error into a pipe, whose reading end *out gets).
+   With detach the program runs in its own process group, so a ^C at the
+   terminal (which a study holds, to stop between cases) does not kill it
+   halfway through writing a file.  Returns the pid, or -1 with a message
+   pushed. */
+static pid_t start(lua_State *L, int idx, int oidx, int detach, int *out)
 {
-  luaL_checktype(L, 1, LUA_TTABLE);
-  int n = (int)lua_rawlen(L, 1);
-  if (n < 1)
-    return fail(L, "spawn: empty command");
+  luaL_checktype(L, idx, LUA_TTABLE);
+  int n = (int)lua_rawlen(L, idx);
+  if (n < 1) {
+    lua_pushstring(L, "spawn: empty command");
+    return -1;
+  }
   char **argv = lua_newuserdatauv(L, (size_t)(n + 1) * sizeof(char *), 0);
   for (int i = 0; i < n; i++) {
-    lua_rawgeti(L, 1, i + 1);
+    lua_rawgeti(L, idx, i + 1);
     argv[i] = (char *)luaL_checkstring(L, -1);
     lua_pop(L, 1); /* the string stays alive in the table */
   }
   argv[n] = NULL;
   int cwd = -1, capture = 0;
-  if (lua_istable(L, 2)) {
-    if (lua_getfield(L, 2, "cwd") != LUA_TNIL)
+  if (oidx != 0 && lua_istable(L, oidx)) {
+    if (lua_getfield(L, oidx, "cwd") != LUA_TNIL)
       cwd = check_dir(L, -1)->fd;
     lua_pop(L, 1);
-    lua_getfield(L, 2, "capture");
+    lua_getfield(L, oidx, "capture");
     capture = lua_toboolean(L, -1);
     lua_pop(L, 1);
   }
+  const char *prog = argv[0]; /* (the string lives in the table) */
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   int pipefd[2] = {-1, -1};
   if (capture) {
     if (pipe(pipefd) != 0) {
       posix_spawn_file_actions_destroy(&fa);
-      lua_pushinteger(L, -1);
-      lua_pushfstring(L, "cannot run %s: %s", argv[0], strerror(errno));
-      return 2;
+      lua_pop(L, 1);
+      lua_pushfstring(L, "cannot run %s: %s", prog, strerror(errno));
+      return -1;
     }
     posix_spawn_file_actions_adddup2(&fa, pipefd[1], 1);
     posix_spawn_file_actions_adddup2(&fa, pipefd[1], 2);
@@ -494,46 +501,107 @@ static int l_spawn(lua_State *L)
   }
   if (cwd >= 0)
     posix_spawn_file_actions_addfchdir_np(&fa, cwd);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  if (detach) {
+    posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+    posix_spawnattr_setpgroup(&attr, 0);
+  }
   pid_t pid;
-  int rc = posix_spawnp(&pid, argv[0], &fa, NULL, argv, environ);
+  int rc = posix_spawnp(&pid, prog, &fa, &attr, argv, environ);
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   if (capture)
     close(pipefd[1]);
   if (rc != 0) {
     if (capture)
       close(pipefd[0]);
+    lua_pop(L, 1);
+    lua_pushfstring(L, "cannot run %s: %s", prog, strerror(rc));
+    return -1;
+  }
+  lua_pop(L, 1);
+  if (out != NULL)
+    *out = capture ? pipefd[0] : -1;
+  return pid;
+}
+
+/* Wait for pid: pushes its exit status (128 + N when killed by signal
+   N), or -1 and a message. */
+static int finish(lua_State *L, pid_t pid)
+{
+  int status;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) {
+      lua_pushinteger(L, -1);
+      lua_pushfstring(L, "waiting for process %d: %s", (int)pid, strerror(errno));
+      return 2;
+    }
+  lua_pushinteger(L, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+  return 1;
+}
+
+/* spawn({argv...} [, {cwd = dir, capture = bool}]) -> exit status [,
+   output] (or -1 with a message): runs a program and waits for it; with
+   capture its standard output and error are returned. */
+static int l_spawn(lua_State *L)
+{
+  int out = -1;
+  pid_t pid = start(L, 1, 2, 0, &out);
+  if (pid < 0) {
     lua_pushinteger(L, -1);
-    lua_pushfstring(L, "cannot run %s: %s", argv[0], strerror(rc));
+    lua_insert(L, -2);
     return 2;
   }
-  luaL_Buffer b;
-  if (capture) {
+  if (out >= 0) {
+    luaL_Buffer b;
     luaL_buffinit(L, &b);
     char buf[4096];
     for (;;) {
-      ssize_t r = read(pipefd[0], buf, sizeof buf);
+      ssize_t r = read(out, buf, sizeof buf);
       if (r < 0 && errno == EINTR)
         continue;
       if (r <= 0)
         break;
       luaL_addlstring(&b, buf, (size_t)r);
     }
-    close(pipefd[0]);
+    close(out);
     luaL_pushresult(&b);
-  }
-  int status;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) {
-      lua_pushinteger(L, -1);
-      lua_pushfstring(L, "waiting for %s: %s", argv[0], strerror(errno));
+    int n = finish(L, pid);
+    if (n == 2) /* -1, message: the output is dropped */
       return 2;
-    }
-  lua_pushinteger(L, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
-  if (capture) {
     lua_insert(L, -2); /* status, output */
     return 2;
   }
+  return finish(L, pid);
+}
+
+/* start({argv...} [, {cwd = dir}]) -> pid (or nil with a message): the
+   program runs on, in its own process group, while the caller goes on;
+   wait(pid) collects it. */
+static int l_start(lua_State *L)
+{
+  if (lua_istable(L, 2)) {
+    lua_getfield(L, 2, "capture");
+    int capture = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    if (capture)
+      return luaL_error(L, "start: capture is spawn's");
+  }
+  pid_t pid = start(L, 1, 2, 1, NULL);
+  if (pid < 0) {
+    lua_pushnil(L);
+    lua_insert(L, -2);
+    return 2;
+  }
+  lua_pushinteger(L, (lua_Integer)pid);
   return 1;
+}
+
+/* wait(pid) -> exit status (or -1 with a message). */
+static int l_wait(lua_State *L)
+{
+  return finish(L, (pid_t)luaL_checkinteger(L, 1));
 }
 
 /* is_dir(path), exists(path) -> boolean (the user's paths) */
@@ -630,7 +698,8 @@ static const luaL_Reg dir_methods[] = {
 static const luaL_Reg os_funcs[] = {
   {"dir", l_dir},           {"write_file", l_write_file}, {"read_file", l_read_file},
   {"realpath", l_realpath}, {"exe_path", l_exe_path},     {"listdir", l_listdir},
-  {"spawn", l_spawn},       {"is_dir", l_is_dir},         {"exists", l_exists},
+  {"spawn", l_spawn},       {"start", l_start},           {"wait", l_wait},
+  {"is_dir", l_is_dir},     {"exists", l_exists},
   {"pid", l_pid},           {"euid", l_euid},             {"clock", l_clock},
   {"isatty", l_isatty},     {NULL, NULL},
 };

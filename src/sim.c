@@ -30,12 +30,7 @@
 
 int sim_func(double t, const double y[], double f[], void *params)
 {
-  sim_ctx *s = params;
-  sim_eval_inputs(s, t);
-  s->m->type->rhs(y, s->u, s->ud, s->m->w, f);
-  if (s->cs.n > 0)
-    sim_channel_rhs(&s->cs, y, f);
-  s->n_rhs++;
+  sim_deriv(params, t, y, f);
   return GSL_SUCCESS;
 }
 
@@ -44,11 +39,21 @@ int sim_func(double t, const double y[], double f[], void *params)
 static int jac(double t, const double y[], double *dfdy, double dfdt[], void *params)
 {
   sim_ctx *s = params;
-  sim_eval_inputs(s, t);
-  if (s->cs.n == 0) {
+  sim_eval_inputs_all(s, t);
+  if (!s->cs.states) {
+    /* the model writes its sparsity pattern only: the matrix (the
+       stepper's, which only reads it) is cleared when first seen in a case */
+    if (dfdy != s->jac_cleared) {
+      memset(dfdy, 0, (size_t)s->n_model * (size_t)s->n_model * sizeof(double));
+      s->jac_cleared = dfdy;
+    }
     s->m->type->jacobian(y, s->u, s->ud, s->udd, s->m->w, dfdy, dfdt);
   } else {
     int N = s->n_state, nm = s->n_model;
+    if (s->jbuf != s->jac_cleared) {
+      memset(s->jbuf, 0, (size_t)nm * (size_t)nm * sizeof(double));
+      s->jac_cleared = s->jbuf;
+    }
     s->m->type->jacobian(y, s->u, s->ud, s->udd, s->m->w, s->jbuf, dfdt);
     memset(dfdy, 0, (size_t)N * N * sizeof(double));
     for (int i = 0; i < nm; i++)
@@ -61,14 +66,131 @@ static int jac(double t, const double y[], double *dfdy, double dfdt[], void *pa
   return GSL_SUCCESS;
 }
 
-/* The exact second derivative of the state at the time of the last
-   sim_eval_inputs (sim_func sets the inputs, then this uses them). */
-void sim_second_derivative(sim_ctx *s, const double *y, const double *f, double *xdd)
+/* The exact second derivative of the state at t (the inputs' curvature
+   is evaluated here: the right-hand side does not need it). */
+void sim_second_derivative(sim_ctx *s, double t, const double *y, const double *f, double *xdd)
 {
+  sim_eval_inputs_all(s, t);
   s->m->type->state_accel(y, s->u, s->ud, s->udd, s->m->w, f, xdd);
-  if (s->cs.n > 0)
+  if (s->cs.states)
     sim_channel_accel(&s->cs, y, f, xdd);
   s->n_accel++;
+}
+
+static hd_status failed(hd_result *r, hd_status st, const char *msg)
+{
+  r->status = st;
+  snprintf(r->message, sizeof r->message, "%s", msg);
+  return st;
+}
+
+/* The channels' inputs at a breakpoint t for sim_weigh_samples: side 0
+   opens record s->n_brk (the end of a segment: the state y and its second
+   derivative xdd with the pieces before t), side 1 completes it (the
+   start of the next segment).  a is the output, as at the samples, j the
+   exact jerk; both at time te (t itself, or beside a contact's switch at
+   t: note_switch).  Returns HD_OK or HD_ENOMEM. */
+static hd_status note_breakpoint(sim_ctx *s, double t, double te, const double *y, const double *xdd, int side)
+{
+  const sim_channels *cs = &s->cs;
+  hd_workspace *ws = s->ws;
+  size_t rec = 1 + 4 * (size_t)cs->n;
+  if (side == 0) {
+    double *b = hd_grow(ws->brk, &ws->brk_cap, (s->n_brk + 1) * rec, sizeof *b);
+    if (b == NULL)
+      return HD_ENOMEM;
+    ws->brk = b;
+    b[s->n_brk * rec] = t;
+    s->n_brk++;
+  }
+  double *b = ws->brk + (s->n_brk - 1) * rec, *out = s->bout;
+  sim_eval_inputs(s, te);
+  s->m->type->outputs(y, s->u, s->ud, s->m->w, out);
+  for (int c = 0; c < cs->n; c++) {
+    b[1 + 4 * c + 2 * side] = out[cs->ch[c].output];
+    b[2 + 4 * c + 2 * side] = sim_channel_input(cs, &cs->ch[c], xdd);
+  }
+  return HD_OK;
+}
+
+/* Whether a law that is located switches between g0 and g1. */
+static int switched(const sim_ctx *s)
+{
+  const int *kinds = s->m->type->event_kinds;
+  for (int k = 0; k < s->n_event; k++)
+    if ((s->active[k] || kinds[k] == 1) && (s->g0[k] >= 0.0) != (s->g1[k] >= 0.0))
+      return 1;
+  return 0;
+}
+
+/* Whether every law that switches between g0 and the state yr (a state
+   just past a located switch) is on g0's side at yl (just before it),
+   and at least one does: gl and gr are scratch for the switching
+   functions there. */
+static int switch_between(sim_ctx *s, double tl, const double *yl, double tr, const double *yr, double *gl,
+                          double *gr)
+{
+  const int *kinds = s->m->type->event_kinds;
+  sim_eval_inputs(s, tl);
+  s->m->type->events(yl, s->u, s->ud, s->m->w, gl);
+  sim_eval_inputs(s, tr);
+  s->m->type->events(yr, s->u, s->ud, s->m->w, gr);
+  int any = 0;
+  for (int k = 0; k < s->n_event; k++) {
+    if (!s->active[k] && kinds[k] != 1)
+      continue;
+    int was = s->g0[k] >= 0.0;
+    if ((gr[k] >= 0.0) == was)
+      continue;
+    if ((gl[k] >= 0.0) != was)
+      return 0;
+    any = 1;
+  }
+  return any;
+}
+
+/* A step cut to end at a located switch ts (the state there y, with
+   derivative f), the channels weighed on the samples afterwards.  Where a
+   law switches the acceleration has a kink (a bilinear damper, a stop) or
+   a jump (a one-sided contact's damper acts at once where it lands), and
+   the state at ts lies on either side of the switch by rounding; the
+   samples' interpolant and the weighting's cubic through the samples
+   would smear it.  So both one-sided limits are taken: each is the model
+   at y -+ d f (time ts -+ d), d the smallest of a few that puts every
+   switching law on that side (d f moves the state by d^2 times its
+   second derivative, below the integrator's error, and the acceleration
+   by d times the jerk).  They end the sampled step (s->fl, s->al), start
+   the next one (s->fr, s->ar: have_left, have_right) and make a
+   breakpoint of sim_weigh_samples.  The integration itself is not
+   touched.  No d fits (a graze): nothing is noted.  A switch at a
+   segment's ends (t0, t1: already breakpoints) or at the last
+   breakpoint's time is left out. */
+static hd_status note_switch(sim_ctx *s, double ts, double t0, double t1, const double *y, const double *f)
+{
+  double eps = 1e-12 * (1.0 + fabs(ts));
+  if (ts - t0 <= eps || t1 - ts <= eps || ts >= s->c->t_end ||
+      (s->n_brk > 0 && ts - s->ws->brk[(s->n_brk - 1) * (1 + 4 * (size_t)s->cs.n)] <= eps))
+    return HD_OK;
+  int nm = s->n_model;
+  double *yl = s->ys, *yr = s->ys + nm;
+  for (double d = 1e-10 * (1.0 + ts); d <= 1e-6 * (1.0 + ts) && d < 0.5 * (t1 - ts) && d < 0.5 * (ts - t0); d *= 10.0) {
+    for (int i = 0; i < nm; i++) {
+      yl[i] = y[i] - d * f[i];
+      yr[i] = y[i] + d * f[i];
+    }
+    if (!switch_between(s, ts - d, yl, ts + d, yr, s->gm, s->gsw)) {
+      continue;
+    }
+    sim_func(ts - d, yl, s->fl, s);
+    sim_second_derivative(s, ts - d, yl, s->fl, s->al);
+    sim_func(ts + d, yr, s->fr, s);
+    sim_second_derivative(s, ts + d, yr, s->fr, s->ar);
+    if (note_breakpoint(s, ts, ts - d, yl, s->al, 0) != HD_OK || note_breakpoint(s, ts, ts + d, yr, s->ar, 1) != HD_OK)
+      return HD_ENOMEM;
+    s->have_left = s->have_right = 1;
+    return HD_OK;
+  }
+  return HD_OK;
 }
 
 /* ---------------------------------------------------------------- steps */
@@ -89,15 +211,19 @@ static hd_status fail(hd_result *r, const char *fmt, double t)
   return HD_ENUMERIC;
 }
 
-/* Single-step methods: our loop over gsl_odeiv2_step_apply.  y, f hold the
-   state and its derivative at t on entry and at tb on return. */
+/* Single-step methods: our loop over gsl_odeiv2_step_apply, or over our
+   own Cash-Karp step (src/rkck.c: the same bits, a third of the cost)
+   when `stages` is not NULL.  y, f hold the state and its derivative at t
+   on entry and at tb on return. */
 static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step, gsl_odeiv2_control *ctrl,
                             gsl_odeiv2_system *sys, double t, double tb, double *h, double *y, double *f,
-                            double *a, double *ytry, double *yerr, double *ftry, double *atry)
+                            double *a, double *ytry, double *yerr, double *ftry, double *atry, double *stages)
 {
   const hd_solver *so = &s->c->solver;
   int n = s->n_state;
   double cap = HUGE_VAL; /* the next event's time, where a step must end */
+  const double t0 = t;
+  int started_right = 0; /* this step starts at a located switch (note_switch) */
   sim_segment_events(s, sp->r, t, y);
   while (t < tb) {
     if (sp->r->n_steps + sp->r->n_rejected >= so->max_steps)
@@ -116,8 +242,13 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
       hh = target - t;
       last = 1;
     }
-    memcpy(ytry, y, (size_t)n * sizeof(double));
-    int st = gsl_odeiv2_step_apply(step, t, hh, ytry, yerr, f, NULL, sys);
+    int st = GSL_SUCCESS;
+    if (stages != NULL) {
+      sim_rkck_step(s, t, hh, y, f, ytry, yerr, stages);
+    } else {
+      memcpy(ytry, y, (size_t)n * sizeof(double));
+      st = gsl_odeiv2_step_apply(step, t, hh, ytry, yerr, f, NULL, sys);
+    }
     if (st != GSL_SUCCESS || !all_finite(ytry, n)) {
       if (so->hfixed > 0.0)
         return fail(sp->r, "the stepper failed at t = %.9g s (non-finite state: unstable parameters?)", t);
@@ -129,7 +260,8 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     }
     if (so->hfixed <= 0.0) {
       double hnew = hh;
-      int adj = gsl_odeiv2_control_hadjust(ctrl, step, ytry, yerr, f, &hnew);
+      int adj = stages != NULL ? sim_std_hadjust(n, 5, so->atol, so->rtol, ytry, yerr, f, &hnew)
+                               : gsl_odeiv2_control_hadjust(ctrl, step, ytry, yerr, f, &hnew);
       if (adj == GSL_ODEIV_HADJ_DEC) {
         *h = hnew;
         sp->r->n_rejected++;
@@ -145,7 +277,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     sim_func(tn, ytry, ftry, s);
     if (!all_finite(ftry, n))
       return fail(sp->r, "non-finite derivative at t = %.9g s (unstable parameters?)", tn);
-    sim_second_derivative(s, ytry, ftry, atry);
+    sim_second_derivative(s, tn, ytry, ftry, atry);
     if (s->n_event > 0) {
       s->m->type->events(ytry, s->u, s->ud, s->m->w, s->g1);
       double te = sim_find_event(s, t, tn, y, f, a, ytry, ftry, atry);
@@ -155,13 +287,33 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
         sp->r->n_events++;
         continue;
       }
-      sim_event_stats(s, sp->r, t, tn);
+      if (s->weigh) {
+        /* a switch located at this step's end, or one inside it too near
+           an end to cut it there */
+        int at_end = tn >= cap || te >= tn - 1e-12 * (1.0 + fabs(tn));
+        if ((tn >= cap || switched(s)) &&
+            note_switch(s, at_end ? tn : t, t0, tb, at_end ? ytry : y, at_end ? ftry : f) != HD_OK)
+          return failed(sp->r, HD_ENOMEM, "out of memory");
+        if (!at_end && s->have_right) {
+          started_right = 1; /* the switch at this step's start */
+          s->have_left = s->have_right = 0;
+        }
+      }
+      sim_event_stats(s, sp->r, t, tn, tn >= cap);
       memcpy(s->g0, s->g1, (size_t)s->n_event * sizeof(double));
       if (tn >= cap)
         cap = HUGE_VAL;
     }
     sp->r->n_steps++;
-    sim_sample_step(sp, t, tn, y, f, a, ytry, ftry, atry);
+    /* (one-sided limits at a located switch: note_switch) */
+    const double *fs0 = f, *as0 = a, *fs1 = ftry, *as1 = atry;
+    if (started_right)
+      fs0 = s->fr, as0 = s->ar;
+    if (s->have_left)
+      fs1 = s->fl, as1 = s->al;
+    sim_sample_step(sp, t, tn, y, fs0, as0, ytry, fs1, as1);
+    started_right = s->have_right;
+    s->have_left = s->have_right = 0;
     memcpy(y, ytry, (size_t)n * sizeof(double));
     memcpy(f, ftry, (size_t)n * sizeof(double));
     memcpy(a, atry, (size_t)n * sizeof(double));
@@ -199,10 +351,10 @@ static hd_status run_segment_evolve(sim_ctx *s, sampler *sp, gsl_odeiv2_driver *
       *h = so->hmax;
     double *fnew = yold + n;
     sim_func(t, y, fnew, s);
-    sim_second_derivative(s, y, fnew, anew);
+    sim_second_derivative(s, t, y, fnew, anew);
     if (s->n_event > 0) {
       s->m->type->events(y, s->u, s->ud, s->m->w, s->g1);
-      sim_event_stats(s, sp->r, t0, t);
+      sim_event_stats(s, sp->r, t0, t, 0);
       memcpy(s->g0, s->g1, (size_t)s->n_event * sizeof(double));
     }
     sp->r->n_steps++;
@@ -214,13 +366,6 @@ static hd_status run_segment_evolve(sim_ctx *s, sampler *sp, gsl_odeiv2_driver *
 }
 
 /* ---------------------------------------------------------------- cases */
-
-static hd_status failed(hd_result *r, hd_status st, const char *msg)
-{
-  r->status = st;
-  snprintf(r->message, sizeof r->message, "%s", msg);
-  return st;
-}
 
 hd_status sim_event_arrays(hd_result *r, int ne)
 {
@@ -276,13 +421,17 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    yerr, ftry, atry, yi, yold + fnew, fs, as (n each); the switching
    functions g0, g1, gm (ne each) and the bisection state (n); the
    channels' da/dx (n_model); the model's Jacobian and a derivative when
-   channels are appended), ints for the channels' offsets and the active
-   laws, and the per-input pointers. */
-static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int ne, int nc)
+   channels are appended; the Cash-Karp stages (6 n); the channels'
+   projections (6 nc), the outputs, and a contact switch's two states and
+   derivatives (note_switch)), ints for the
+   channels' offsets, the active laws and the repeated inputs, and the
+   per-input pointers. */
+static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int ne, int nc, int no)
 {
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
-  size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize;
-  size_t nint = (size_t)(nc + ne + 1), np = (size_t)(ni > 0 ? ni : 1);
+  size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
+              (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne);
+  size_t nint = (size_t)(2 * nc + ne + 3 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
     return HD_ENOMEM;
@@ -299,6 +448,12 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   if (tp == NULL)
     return HD_ENOMEM;
   ws->tracks = tp;
+  if (nc > 0) {
+    hd_filter_step *st = hd_grow(ws->steps, &ws->steps_cap, (size_t)nc, sizeof *st);
+    if (st == NULL)
+      return HD_ENOMEM;
+    ws->steps = st;
+  }
   memset(d, 0, nd * sizeof *d);
   memset(iv, 0, nint * sizeof *iv);
   return HD_OK;
@@ -356,13 +511,13 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->v = c->speed;
   s->global = !c->solver.breakpoints;
   int naug = 0;
-  for (int k = 0; k < c->n_channels; k++)
+  for (int k = 0; k < c->n_channels && c->solver.channel_states; k++)
     naug += sim_channel_states(&c->channels[k]);
   s->n_state = s->n_model + naug;
   int n = s->n_state, ni = s->n_input, ne = T->n_event, nm = s->n_model, nc = c->n_channels;
   size_t ns = c->n_samples;
 
-  if (workspace_blocks(ws, n, nm, ni, ne, nc) != HD_OK || result_arrays(r, c, nm, ni, s->n_output, ne) != HD_OK)
+  if (workspace_blocks(ws, n, nm, ni, ne, nc, s->n_output) != HD_OK || result_arrays(r, c, nm, ni, s->n_output, ne) != HD_OK)
     return failed(r, HD_ENOMEM, "out of memory");
   double *mem = ws->dbl;
   s->off = mem;
@@ -380,8 +535,18 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->yi = evmem + 3 * ne;
   s->cs.g = evmem + 3 * ne + n + 1;
   s->jbuf = nc > 0 ? s->cs.g + nm : NULL;
+  double *stages = s->cs.g + nm + (nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0);
+  sp.proj = stages + 6 * n;
+  s->bout = sp.proj + 6 * nc; /* the outputs at a breakpoint */
+  s->ys = s->bout + (s->n_output > 0 ? s->n_output : 1);
+  s->fl = s->ys + 2 * nm;
+  s->al = s->fl + n;
+  s->fr = s->al + n;
+  s->ar = s->fr + n;
+  s->gsw = s->ar + n;
   s->cs.ch = c->channels;
   s->cs.n = nc;
+  s->cs.states = c->solver.channel_states && nc > 0;
   s->cs.n_dof = s->n_dof;
   s->cs.n_model = nm;
   s->cs.n_state = n;
@@ -392,8 +557,31 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   }
   s->n_event = ne;
   s->active = ws->ints + nc;
-  if (ne > 0)
+  s->live = ws->ints + nc + ne;
+  s->copy = s->live + ni;
+  s->cs.same_signal = s->copy + 2 * ni;
+  for (int k = 0; k < nc; k++) {
+    const hd_channel *ck = &c->channels[k];
+    s->cs.same_signal[k] = k;
+    for (int i = 0; i < k; i++) {
+      const hd_channel *ci = &c->channels[i];
+      if (ci->output == ck->output && ci->exact_jerk == ck->exact_jerk &&
+          memcmp(ci->coef, ck->coef, (size_t)s->n_dof * sizeof *ck->coef) == 0) {
+        s->cs.same_signal[k] = i;
+        break;
+      }
+    }
+  }
+  if (ne > 0) {
+    /* switching functions that are no kink here and count nothing (a
+       bilinear law at beta = 1) are not evaluated at all */
+    int any = 0;
     T->event_mask(m->w, s->active);
+    for (int k = 0; k < ne; k++)
+      any |= s->active[k] || T->event_kinds[k] == 1;
+    if (!any)
+      s->n_event = 0;
+  }
   s->piece = ws->pieces;
   s->track = ws->tracks;
   sim_setup_offsets(s);
@@ -415,30 +603,45 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   ws->sys.dimension = (size_t)n;
   ws->sys.params = s;
   int multistep = c->solver.stepper == HD_MSADAMS || c->solver.stepper == HD_MSBDF;
+  /* Cash-Karp in our own loop (its standard control: no scaled channel
+     states), every other stepper through GSL */
+  int own = c->solver.stepper == HD_RKCK && n == nm && !c->solver.gsl_only;
   double h = c->solver.h0 > 0.0 ? c->solver.h0 : 1e-4;
-  gsl_odeiv2_driver *drv = sim_driver(ws, c, n, nm, h);
-  if (drv == NULL)
+  gsl_odeiv2_driver *drv = own ? NULL : sim_driver(ws, c, n, nm, h);
+  if (drv == NULL && !own)
     return failed(r, HD_ENOMEM, "out of memory");
   hd_status rc = HD_OK;
   double t = 0.0;
+  int weigh = nc > 0 && !s->cs.states;
+  s->weigh = weigh;
+  s->ws = ws;
+  s->n_brk = 0;
   for (size_t k = 0; k < nseg && rc == HD_OK; k++) {
     double tb = ends[k];
     if (!s->global)
       sim_select_pieces(s, 0.5 * (t + tb));
     sim_func(t, y, f, s);
-    sim_second_derivative(s, y, f, a);
+    sim_second_derivative(s, t, y, f, a);
     if (k == 0)
-      sim_record(&sp, sp.next++, 0.0, y);
+      sim_record(&sp, sp.next++, 0.0, y, a);
+    else if (weigh)
+      note_breakpoint(s, t, t, y, a, 1);
     if (multistep)
       rc = run_segment_evolve(s, &sp, drv, &ws->sys, t, tb, &h, y, f, a, yold, atry);
+    else if (own)
+      rc = run_segment_step(s, &sp, NULL, NULL, &ws->sys, t, tb, &h, y, f, a, ytry, yerr, ftry, atry, stages);
     else {
       gsl_odeiv2_step_reset(drv->s);
-      rc = run_segment_step(s, &sp, drv->s, drv->c, &ws->sys, t, tb, &h, y, f, a, ytry, yerr, ftry, atry);
+      rc = run_segment_step(s, &sp, drv->s, drv->c, &ws->sys, t, tb, &h, y, f, a, ytry, yerr, ftry, atry, NULL);
     }
+    if (rc == HD_OK && weigh && k + 1 < nseg && note_breakpoint(s, tb, tb, y, a, 0) != HD_OK)
+      rc = failed(r, HD_ENOMEM, "out of memory");
     t = tb;
   }
   if (rc == HD_OK && sp.next < ns)
     rc = fail(r, "internal error: samples missing at t = %.9g s", sim_sample_time(&sp, sp.next));
+  if (rc == HD_OK && weigh && sim_weigh_samples(c, r, ws->steps, ws->brk, s->n_brk) != HD_OK)
+    rc = fail(r, "the weighting filters could not be discretised over %.9g s", sp.dt);
   r->n_rhs = s->n_rhs;
   r->n_jac = s->n_jac;
   r->n_accel = s->n_accel;

@@ -421,7 +421,7 @@ local function metric_summary(model, spec, r, present, header, row, units)
 end
 
 command {
-  name = "simulate",
+  name = "simulate", interruptible = true,
   usage = "humpdyn simulate MODEL --road EXPR --speed KMH [--input thesis] [--window thesis|passage|SECONDS] [--rate HZ] [--driver OUTPUT] [--body OUTPUT] [--set NAME=VALUE]... [--csv FILE] [--mat FILE] [--metrics FILE]",
   summary = "one case's time series: inputs, coordinates, outputs (and with --units si the weighted signals); " ..
     "its metrics on stderr",
@@ -510,7 +510,7 @@ command {
 }
 
 command {
-  name = "sweep",
+  name = "sweep", interruptible = true,
   usage = "humpdyn sweep MODEL --road EXPR --speeds A:B[:STEP] [--input thesis] [--window thesis|passage|SECONDS] [--units g|si] [--driver OUTPUT] [--body OUTPUT] [--set NAME=VALUE]... [--csv FILE] [--mat FILE] [-j N]",
   summary = "the metrics of the driver and the body over a range of speeds, a row per speed",
   args = { 1, 1 },
@@ -1061,8 +1061,10 @@ function M.main(args)
     require("hd.road").BUDGET = opts["--budget"]
   end
   if not c.interruptible then return c.run(opts, pos) end
-  -- SIGINT/SIGTERM are a request to stop for the whole command: a signal
-  -- that comes while the cases are set up stops them before they run
+  -- SIGINT and SIGTERM are caught from the start of the command, not only
+  -- while its cases integrate: one that comes while the model loads or
+  -- the cases are built is seen by the run (it then runs none) and the
+  -- command ends as interrupted, writing nothing
   sim.catch_interrupts(true, math.tointeger(opts["--grace"] or M.GRACE))
   local r = table.pack(pcall(c.run, opts, pos))
   local sig = sim.interrupted()

@@ -305,10 +305,15 @@ local function complete(name, text)
   return true
 end
 
--- Render entries (from figure and map): one gnuplot process per
--- directory, then each output checked and renamed into place.
-function M.render(entries)
-  if #entries == 0 then return end
+-- Start gnuplot on render entries (from figure and map) in the
+-- background: one process per directory, run in that directory by its
+-- handle (no shell, no path resolved again), in its own process group (a
+-- ^C the study holds does not cut it off), with hd_out a private
+-- directory of its own beneath it where every output is drawn.  Returns
+-- the jobs for M.finish, which checks and renames the outputs.
+function M.start(entries)
+  local jobs = {}
+  if #entries == 0 then return jobs end
   local g = M.gnuplot()
   if not g then
     error("figures: gnuplot is not installed (apt-get install -y gnuplot-nox); their data and scripts are written", 0)
@@ -318,51 +323,82 @@ function M.render(entries)
     if not by_dir[e.dir] then by_dir[e.dir] = {}; dirs[#dirs + 1] = e.dir end
     table.insert(by_dir[e.dir], e)
   end
-  local sim = require "hd.sim"
   for _, dir in ipairs(dirs) do
     local tmp, err = dir:mktemp(".humpdyn-gnuplot-")
-    if not tmp then error("figures: cannot create a private directory in " .. tostring(err), 0) end
+    if not tmp then
+      M.finish(jobs, true)
+      error("figures: cannot create a private directory in " .. tostring(err), 0)
+    end
     local argv = { g, "-e", "hd_out = " .. quote(tmp .. "/") }
     for _, e in ipairs(by_dir[dir]) do argv[#argv + 1] = e.script end
-    local rc, out = sys.spawn(argv, { cwd = dir, capture = true })
-    local sig = sim.interrupted()
-    local ok, why = rc == 0 and not sig, nil
-    if sig then
-      why = nil
-    elseif rc ~= 0 then
-      why = string.format("figures: gnuplot failed (exit %s) on the scripts in %s%s", tostring(rc), dir:path(),
-        out and out ~= "" and (":\n" .. out:gsub("%s+$", ""):sub(-2000)) or "")
+    local pid, serr = sys.start(argv, { cwd = dir })
+    if not pid then
+      dir:rmtemp(tmp)
+      M.finish(jobs, true)
+      error("figures: " .. tostring(serr), 0)
     end
-    if ok then
-      for _, e in ipairs(by_dir[dir]) do
-        local names = {}
-        for _, n in ipairs(e.outputs) do names[#names + 1] = n end
-        for _, n in ipairs(e.tables) do names[#names + 1] = n end
-        for _, n in ipairs(names) do
-          local text = dir:read(tmp .. "/" .. n)
-          if not text or not complete(n, text) then
-            ok, why = false, string.format("figures: gnuplot wrote an incomplete %s (a full disk?): the previous file is kept",
-              dir:path(n))
-            break
+    jobs[#jobs + 1] = { pid = pid, dir = dir, tmp = tmp, entries = by_dir[dir] }
+  end
+  return jobs
+end
+
+-- Wait for one job; move its outputs into place when gnuplot succeeded,
+-- no signal asked to stop and every output is whole; else leave the
+-- previous files as they were.  Returns nil or the reason.
+local function finish_job(j, sig, discard)
+  local dir, tmp = j.dir, j.tmp
+  local rc, werr = sys.wait(j.pid)
+  local why
+  if discard or sig then
+    why = nil
+  elseif rc ~= 0 then
+    why = string.format("figures: gnuplot failed (exit %s) on the scripts in %s%s", tostring(rc), dir:path(),
+      rc == -1 and (": " .. tostring(werr)) or " (its messages are above)")
+  else
+    for _, e in ipairs(j.entries) do
+      for _, list in ipairs({ e.outputs, e.tables }) do
+        for _, n in ipairs(list) do
+          local text = not why and dir:read(tmp .. "/" .. n)
+          if not why and (not text or not complete(n, text)) then
+            why = string.format("figures: gnuplot wrote an incomplete %s (a full disk?): the previous file is kept", dir:path(n))
           end
         end
-        if not ok then break end
       end
     end
-    if ok then
-      for _, e in ipairs(by_dir[dir]) do
+    if not why then
+      for _, e in ipairs(j.entries) do
         for _, list in ipairs({ e.outputs, e.tables }) do
           for _, n in ipairs(list) do
             local moved, merr = dir:rename(tmp .. "/" .. n, n)
-            if not moved then ok, why = false, "figures: cannot write " .. tostring(merr) end
+            if not moved and not why then why = "figures: cannot write " .. tostring(merr) end
           end
         end
       end
     end
-    dir:rmtemp(tmp)
-    if sig then status.interrupted(sig, "interrupted by signal %d while the figures rendered", sig) end
-    if not ok then error(why, 0) end
   end
+  dir:rmtemp(tmp)
+  return why
+end
+
+-- Wait for the jobs of M.start (every one, whatever happens, so none is
+-- left running and no private directory stays behind); with discard
+-- (the study failed already) nothing is moved.  A signal that asked to
+-- stop raises the interruption; else an error names the first failure.
+function M.finish(jobs, discard)
+  local sim = require "hd.sim"
+  local first
+  for _, j in ipairs(jobs) do
+    local why = finish_job(j, sim.interrupted(), discard)
+    first = first or why
+  end
+  local sig = sim.interrupted()
+  if sig and not discard and #jobs > 0 then status.interrupted(sig, "interrupted by signal %d while the figures rendered", sig) end
+  if first then error(first, 0) end
+end
+
+-- Run gnuplot on render entries and wait for it (M.start, M.finish).
+function M.render(scripts)
+  M.finish(M.start(scripts))
 end
 
 return M

@@ -101,6 +101,36 @@ function M.cache_dir()
   return d
 end
 
+-- A large model's two halves (gen/cgen.lua: HD_PART) compiled at once in
+-- the private build directory tmp of the cache, then linked there: the
+-- cc of a 200-DOF model takes half the wall time.  Returns the status
+-- and the compiler's output (the halves' messages go to standard error).
+local function compile_parts(cc, cache, tmp)
+  local objs, pids = {}, {}
+  for part = 1, 2 do
+    objs[part] = cache:path(string.format("%s/model.%d.o", tmp, part))
+    local argv = { cc, "-c", "-DHD_PART=" .. part }
+    for _, f in ipairs(CFLAGS) do if f ~= "-shared" then argv[#argv + 1] = f end end
+    for _, a in ipairs({ "-o", objs[part], cache:path(tmp .. "/model.c") }) do argv[#argv + 1] = a end
+    local pid, err = sys.start(argv)
+    if not pid then
+      for _, p in ipairs(pids) do sys.wait(p) end
+      return -1, err
+    end
+    pids[part] = pid
+  end
+  local status = 0
+  for _, p in ipairs(pids) do
+    local st = sys.wait(p)
+    if st ~= 0 and status == 0 then status = st end
+  end
+  if status ~= 0 then return status, "(the compiler's messages are above)" end
+  return sys.spawn({ cc, "-shared", "-o", cache:path(tmp .. "/model.so"), objs[1], objs[2], "-lm" }, { capture = true })
+end
+
+-- Generate and compile a model in a private build directory of the
+-- cache (a fresh name, mode 0700), then record its digest and move the
+-- library into place by rename.
 local function compile(model, hash, cache, so)
   local tmp, terr = cache:mktemp(".build-")
   if not tmp then error("the model cache: cannot create a private build directory: " .. tostring(terr), 0) end
@@ -108,10 +138,16 @@ local function compile(model, hash, cache, so)
   local ok, err = pcall(function()
     local text = models.gen(model).cgen.generate(model, { standalone = true, header = host.embedded("header:model.h"), hash = hash })
     cache:write(tmp .. "/model.c", text)
-    local argv = { compiler() }
-    for _, f in ipairs(CFLAGS) do argv[#argv + 1] = f end
-    for _, a in ipairs({ "-o", cache:path(tmp .. "/model.so"), cache:path(tmp .. "/model.c"), "-lm" }) do argv[#argv + 1] = a end
-    local status, out = sys.spawn(argv, { capture = true })
+    local status, out
+    if text:find("\n#define HD_PARTS 2\n", 1, true) then
+      status, out = compile_parts(compiler(), cache, tmp)
+    else
+      local argv = { compiler() }
+      for _, f in ipairs(CFLAGS) do argv[#argv + 1] = f end
+      for _, a in ipairs({ "-o", cache:path(tmp .. "/model.so"), cache:path(tmp .. "/model.c"), "-lm" }) do argv[#argv + 1] = a end
+      status, out = sys.spawn(argv, { capture = true })
+    end
+    out = out or ""
     if status == -1 then
       error(string.format("model %s: compiling it needs a C compiler: %s (apt-get install -y gcc, or set CC)", model.file, out), 0)
     end

@@ -3,7 +3,7 @@
 . tests/attack/lib.sh
 put study/s.lua <<LUA
 local r = $QUARTER
-figure { file = "a.svg", series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
+figure { file = "a.svg", png = true, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
 LUA
 before
 hd run study/s.lua --out -odd

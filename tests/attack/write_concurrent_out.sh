@@ -4,7 +4,7 @@
 put study/s.lua <<LUA
 local r = cases { model = "quarter_car", vary = { { "speed", range(5, 60, 5) } }, road = circular { n = 1, height = 0.1, gap = 0, tire_radius = 0.3 } }
 csv("a.csv", r)
-figure { file = "a.svg", series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
+figure { file = "a.svg", png = true, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
 LUA
 before
 hd run study/s.lua --out ref

@@ -5,7 +5,7 @@
 put study/s.lua <<LUA
 local r = cases { model = "quarter_car", vary = { { "speed", range(2, 80, 2) } }, road = circular { n = 1, height = 0.1, gap = 0, tire_radius = 0.3 } }
 csv("a.csv", r)
-figure { file = "a.svg", width = 2400, height = 1600, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
+figure { file = "a.svg", png = true, width = 2400, height = 1600, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
 LUA
 mkdir -p "$W/out/disk"
 if [ "$(id -u)" != 0 ] || ! mount -t tmpfs -o size=96k tmpfs "$W/out/disk" 2>/dev/null; then

@@ -3,7 +3,7 @@
 . tests/attack/lib.sh
 put study/s.lua <<LUA
 local r = $QUARTER
-for i = 1, 40 do figure { file = "f" .. i .. ".svg", series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } } end
+for i = 1, 40 do figure { file = "f" .. i .. ".svg", png = true, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } } end
 LUA
 hd run study/s.lua --out out
 exit_is 0 "the first run"

@@ -4,7 +4,7 @@
 put study/s.lua <<LUA
 local r = $QUARTER
 csv("a.csv", r)
-figure { file = "a.svg", series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
+figure { file = "a.svg", png = true, series = { { rows = r, x = "speed_kmh", y = "vdv_body" } } }
 LUA
 for f in a.csv a.dat a.gp a.svg a.png .humpdyn-resume; do
   rm -rf "$W/out"; mkdir -p "$W/out"
