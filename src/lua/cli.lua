@@ -800,7 +800,7 @@ command {
         title = string.format("%s: %s from %s%s", model.name, opts["--to"], opts["--from"],
           v and string.format(" at %g km/h", v * 3.6) or ""),
         xlabel = "frequency (Hz)", ylabel = "gain (" .. unit .. " per m of road)",
-        extra = { "set logscale xy", "set y2label 'phase (deg)'", "set y2tics", "set ytics nomirror" },
+        logscale = "xy",
         series = { { title = "gain", x = 1, y = 2 } },
       })
     end

@@ -16,8 +16,9 @@
 -- This file is the gnuplot sink: text reaches a script only as a string
 -- literal (hd.escape.gnuplot: single quotes, in which gnuplot substitutes
 -- nothing), numbers only as numbers, keywords only from allow-lists.
--- extra = {"set ...", ...} (raw commands) is for humpdyn's own callers;
--- a study may pass it only with --unsafe (hd.study).
+-- There are no raw commands: every line of a script is built here from
+-- these fields, so what a caller (or a study) passes is data, never
+-- gnuplot's language.
 --
 -- Rendering never writes an output in place: gnuplot runs in the
 -- figure's directory (by its handle, no shell) with hd_out set to a
@@ -187,6 +188,7 @@ end
 -- Returns the render entry.
 function M.figure(f)
   local what = f.what or ("figure " .. tostring(f.name))
+  if f.extra ~= nil then error(what .. ": extra (raw gnuplot commands) is no field of a figure", 0) end
   local base, ext = split_name(f.name, { "svg", "png", svg = true, png = true }, what)
   local blocks = { { header = f.header, rows = f.rows, file = base .. ".dat" } }
   local lines = {}
@@ -213,7 +215,6 @@ function M.figure(f)
         0.97 - 0.05 * (k - 1))
     end
   end
-  for _, extra in ipairs(f.extra or {}) do lines[#lines + 1] = (tostring(extra):gsub("[%c]", " ")) end
   local plots = {}
   for i, s in ipairs(f.series) do
     local file = base .. ".dat"

@@ -757,23 +757,18 @@ local function figure(ctx, f)
       die("figure %s: band %d must be {from = number, to = number [, label = text]}", file, i)
     end
   end
-  -- raw gnuplot commands never come from a sandboxed study: its text
-  -- reaches gnuplot only as quoted strings and checked keywords (hd.plot)
-  if f.extra ~= nil and not ctx.unsafe then
-    die("figure %s: extra (raw gnuplot commands) is refused in the sandbox: use key=, logscale=, xrange=, yrange=, bands=, or restyle the figure's .gp script (--unsafe allows extra)", file)
+  -- raw gnuplot commands never come from a study, --unsafe or not: its
+  -- text reaches gnuplot only as quoted strings and checked keywords
+  -- (hd.plot); gnuplot's system() and `set output` would run or write
+  -- anything
+  if f.extra ~= nil then
+    die("figure %s: extra (raw gnuplot commands) is refused: use key=, logscale=, xrange=, yrange=, width=, height=, bands=, a series' style=, or restyle the figure's .gp script after the run", file)
   end
   -- the data of the report's interactive chart of this figure (hd.report)
   local chart = { file = file, title = f.title, xlabel = f.xlabel, ylabel = f.ylabel, xrange = f.xrange,
                   yrange = f.yrange, bands = f.bands, series = {} }
   if type(f.logscale) == "string" then
     chart.logx, chart.logy = f.logscale:find("x", 1, true) ~= nil, f.logscale:find("y", 1, true) ~= nil
-  end
-  for _, line in ipairs(f.extra or {}) do
-    local axes = type(line) == "string" and line:match("^%s*set%s+log[a-z]*%s*([xy]*)")
-    if axes then
-      if axes == "" or axes:find("x") then chart.logx = true end
-      if axes == "" or axes:find("y") then chart.logy = true end
-    end
   end
   for i, s in ipairs(series) do
     local xs, ys = {}, {}
@@ -789,7 +784,7 @@ local function figure(ctx, f)
   ctx.scripts[#ctx.scripts + 1] = plot.figure {
     dir = d, name = base, what = "figure " .. file, header = header, rows = rows,
     title = f.title, xlabel = f.xlabel, ylabel = f.ylabel, series = series, key = f.key, logscale = f.logscale,
-    extra = f.extra, bands = f.bands, xrange = f.xrange, yrange = f.yrange, width = f.width, height = f.height,
+    bands = f.bands, xrange = f.xrange, yrange = f.yrange, width = f.width, height = f.height,
     png_too = f.png, defer = true,
   }
   ctx.files[#ctx.files + 1] = file
