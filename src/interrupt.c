@@ -3,6 +3,7 @@
 ** (include/humpdyn/interrupt.h).  The flag is the one piece of process
 ** state a signal handler may touch; everything else stays per call.
 */
+#include <pthread.h>
 #include <signal.h>
 #include <string.h>
 #include <unistd.h>
@@ -40,7 +41,9 @@ void hd_interrupt_set_grace(unsigned seconds)
 }
 
 /* Install the handlers (outermost call only), leaving ignored signals
-   ignored, and clear the flag. */
+   ignored, and clear the flag; then unblock the two signals (a process
+   started with them blocked could not be stopped), so one already
+   pending is taken now, by the handler. */
 void hd_interrupt_catch(void)
 {
   if (depth++ > 0)
@@ -62,6 +65,11 @@ void hd_interrupt_catch(void)
     sigemptyset(&sa.sa_mask);
     sigaction(signals[i], &sa, NULL);
   }
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_UNBLOCK, &set, NULL);
 }
 
 void hd_interrupt_release(void)

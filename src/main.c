@@ -29,6 +29,7 @@
 #include <lua.h>
 #include <lualib.h>
 
+#include "humpdyn/interrupt.h"
 #include "humpdyn/status.h"
 #include "lguard.h"
 #include "lhost.h"
@@ -156,6 +157,10 @@ int main(int argc, char **argv)
   mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
 #endif
+  /* SIGINT and SIGTERM are a request to stop from the first instruction
+     on: a signal that comes while the Lua state and the command are set
+     up is seen by the command (src/lua/cli.lua), whatever the timing */
+  hd_interrupt_catch();
   L = luaL_newstate();
   if (L == NULL) {
     fprintf(stderr, "%s: cannot create the Lua state: not enough memory\n", progname);

@@ -9,8 +9,12 @@
 ** a second one takes the default action (SA_RESETHAND: it terminates).
 ** A signal
 ** that was ignored when humpdyn started (a background job of a shell)
-** stays ignored.  Catching nests: the handlers are installed by the first
-** hd_interrupt_catch and restored by the matching last release.
+** stays ignored; one that was blocked is unblocked (a pending one is
+** taken then).  Catching nests: the handlers are installed by the first
+** hd_interrupt_catch and restored by the matching last release; main.c
+** makes the first call before anything else, so no signal finds humpdyn
+** without its handler (src/lua/cli.lua releases it for the commands
+** that do not stop on signals).
 */
 #ifndef HUMPDYN_INTERRUPT_H
 #define HUMPDYN_INTERRUPT_H

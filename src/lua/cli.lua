@@ -1039,6 +1039,16 @@ command {
 
 function M.main(args)
   local name = args[1]
+  -- main.c catches SIGINT and SIGTERM from the start: a command that
+  -- stops on them (interruptible) keeps that through its set-up; any
+  -- other gets the signals' default actions back, after a signal that
+  -- came already has ended it
+  local c0 = type(name) == "string" and commands[name]
+  if not (c0 and c0.interruptible) then
+    local sig = sim.interrupted()
+    if sig then status.interrupted(sig, "interrupted by signal %d before the command started", sig) end
+    sim.catch_interrupts(false)
+  end
   if name == "--version" then
     if #args > 1 then die("--version takes no arguments") end
     io.write(M.version_text())
