@@ -102,13 +102,14 @@ function M.positive(text, option, what, nonneg)
   return v
 end
 
--- NAME=VALUE -> name, number
-local function assignment(s)
+-- NAME=VALUE -> name, number; errors name the option (--set unless given)
+local function assignment(s, option)
+  option = option or "--set"
   local name, value = s:match("^([%a_][%w_]*)=(.+)$")
-  if not name then die("--set: expected NAME=VALUE, got '%s'", s) end
+  if not name then die("%s: expected NAME=VALUE, got '%s'", option, s) end
   local x = tonumber(value)
   if not x or x ~= x or x == math.huge or x == -math.huge then
-    die("--set %s: '%s' is not a finite number", name, value)
+    die("%s %s: '%s' is not a finite number", option, name, value)
   end
   return name, x + 0.0
 end
@@ -139,8 +140,8 @@ local convert = {
     for _, c in ipairs(o.choices) do if c == v then return v end end
     die("%s: option %s must be one of %s, got '%s'", cmd, o.name, table.concat(o.choices, ", "), v)
   end,
-  set = function(_, v, t)
-    local name, x = assignment(v)
+  set = function(o, v, t)
+    local name, x = assignment(v, o.name)
     t = t or {}
     t[name] = x
     return t
