@@ -39,8 +39,25 @@ end
 
 local function opt(t) return t end
 local C = require("hd.cases").OPTION -- the options of a case, by name
+
+-- The weightings a command may choose, from the C list (weighting.c's
+-- hd_weighting_names) less those it cannot use: the default first.
+-- A case's metrics offer the weightings of whole-body vibration (Wk, Wb,
+-- Wc, Wd, We, Wj): not Wf (motion sickness, whose dose MSDV is another
+-- measure), Wm (buildings, ISO 2631-2) nor the lumbar network of
+-- ISO 2631-5 (a response with its own dz columns); a frequency response
+-- may show Wf.
+local function weightings(default, except)
+  local skip, list = {}, { default }
+  for _, w in ipairs(except) do skip[w] = true end
+  for _, w in ipairs(sim.weighting_names()) do
+    if w ~= default and not skip[w] then list[#list + 1] = w end
+  end
+  return list
+end
+
 local O = {
-  weighting = opt { name = "--weighting", kind = "choice", choices = { "Wk", "Wb", "Wd", "Wc", "We", "Wj" }, default = "Wk",
+  weighting = opt { name = "--weighting", kind = "choice", choices = weightings("Wk", { "Wf", "Wm", "ISO2631-5" }), default = "Wk",
                     descr = "frequency weighting of the standards' metrics (ISO 2631-1)" },
   speed = opt { name = "--speed", kind = "speeds", arg = "KMH", unit = "km/h", default_text = "no wheelbase phase",
                 descr = "the speed: the rear inputs follow the front by the wheelbase's delay" },
@@ -656,7 +673,8 @@ command {
 }
 
 command {
-  name = "weighting", usage = "humpdyn weighting NAME --freqs F1,F2,... [--phase]   (NAME: Wb Wc Wd We Wf Wj Wk Wm ISO2631-5)",
+  name = "weighting", usage = "humpdyn weighting NAME --freqs F1,F2,... [--phase]   (NAME: " ..
+    table.concat(sim.weighting_names(), " ") .. ")",
   summary = "the gain (and phase) of a frequency weighting, as the metrics integrate it", args = { 1, 1 },
   options = { { name = "--freqs", kind = "text", arg = "F1,F2,...", unit = "Hz", required = "--freqs F1,F2,... is required",
                 descr = "the frequencies" },
@@ -727,7 +745,7 @@ command {
               { name = "--freqs", kind = "text", arg = "F1,F2,...|A:B:N", unit = "Hz",
                 required = "--freqs is required: F1,F2,... or A:B:N (N log-spaced)",
                 descr = "the frequencies (A:B:N: N log-spaced)" },
-              O.speed, { name = "--weighting", kind = "choice", choices = { "Wk", "Wb", "Wd", "Wc", "We", "Wj", "Wf" },
+              O.speed, { name = "--weighting", kind = "choice", choices = weightings("Wk", { "Wm", "ISO2631-5" }),
                          default_text = "unweighted", descr = "weight the response" }, C["--csv"], O.svg, O.png },
   run = function(opts, pos)
     local model = models.load(pos[1])
