@@ -7,6 +7,7 @@
 ** products; it is deliberately plain, as the reference for generated code.
 */
 #include <stdio.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -116,8 +117,11 @@ static void matrix_outputs(const double *x, const double *u, const double *ud, c
   int n = L.n, m = L.m;
   double a[256];
   double *acc = n <= 256 ? a : malloc((size_t)n * sizeof(double));
-  if (acc == NULL)
+  if (acc == NULL) { /* out of memory: outputs the run's finite check will refuse */
+    for (int k = 0; k < L.o; k++)
+      y[k] = NAN;
     return;
+  }
   accel(&L, w, x, u, ud, acc);
   for (int k = 0; k < L.o; k++) {
     double s = 0.0;

@@ -16,6 +16,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "humpdyn/optimize.h"
+#include "grow.h"
 
 typedef struct eval {
   int phase, start, run;
@@ -49,7 +50,8 @@ struct hd_opt {
   eval *evals;
   double *u;      /* per evaluation, n values: its mapped coordinates */
   double *x;      /* per evaluation, n values: its point */
-  long n_eval, cap_eval;
+  long n_eval;
+  size_t cap_evals, cap_u, cap_x; /* capacities of evals, u and x (hd_grow) */
   long n_design;
   double cell;    /* design cell width in the unit cube */
   int phase;      /* 0 design, 1 simplex, 2 done */
@@ -99,22 +101,19 @@ static void map_point(const hd_opt *o, const double *u, double *x)
    Returns the id or -1 when out of memory. */
 static long new_eval(hd_opt *o, int phase, int start_k, int run)
 {
-  if (o->n_eval == o->cap_eval) {
-    long cap = o->cap_eval ? 2 * o->cap_eval : 64;
-    eval *e = realloc(o->evals, (size_t)cap * sizeof *e);
-    if (e == NULL)
-      return -1;
-    o->evals = e;
-    double *u = realloc(o->u, (size_t)cap * o->n * sizeof *u);
-    if (u == NULL)
-      return -1;
-    o->u = u;
-    double *x = realloc(o->x, (size_t)cap * o->n * sizeof *x);
-    if (x == NULL)
-      return -1;
-    o->x = x;
-    o->cap_eval = cap;
-  }
+  size_t need = (size_t)o->n_eval + 1;
+  eval *ev = hd_grow(o->evals, &o->cap_evals, need, sizeof *ev);
+  if (ev == NULL)
+    return -1;
+  o->evals = ev;
+  double *u = hd_grow(o->u, &o->cap_u, need * (size_t)o->n, sizeof *u);
+  if (u == NULL)
+    return -1;
+  o->u = u;
+  double *x = hd_grow(o->x, &o->cap_x, need * (size_t)o->n, sizeof *x);
+  if (x == NULL)
+    return -1;
+  o->x = x;
   long id = o->n_eval++;
   eval *e = &o->evals[id];
   memset(e, 0, sizeof *e);
@@ -132,14 +131,10 @@ static int budget_left(const hd_opt *o)
 
 static int tape_push(start *s, long id)
 {
-  if (s->tape_n == s->tape_cap) {
-    size_t cap = s->tape_cap ? 2 * s->tape_cap : 32;
-    long *t = realloc(s->tape, cap * sizeof *t);
-    if (t == NULL)
-      return -1;
-    s->tape = t;
-    s->tape_cap = cap;
-  }
+  long *t = hd_grow(s->tape, &s->tape_cap, s->tape_n + 1, sizeof *t);
+  if (t == NULL)
+    return -1;
+  s->tape = t;
   s->tape[s->tape_n++] = id;
   return 0;
 }

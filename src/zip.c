@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "humpdyn/zip.h"
+#include "grow.h"
 
 unsigned long hd_crc32(const void *data, size_t len)
 {
@@ -42,18 +43,12 @@ static void put(buf *o, const void *p, size_t len)
 {
   if (o->oom)
     return;
-  if (o->n + len > o->cap) {
-    size_t cap = o->cap ? o->cap : 4096;
-    while (cap < o->n + len)
-      cap *= 2;
-    unsigned char *nb = realloc(o->b, cap);
-    if (nb == NULL) {
-      o->oom = 1;
-      return;
-    }
-    o->b = nb;
-    o->cap = cap;
+  unsigned char *nb = hd_grow(o->b, &o->cap, o->n + len, 1);
+  if (nb == NULL) {
+    o->oom = 1;
+    return;
   }
+  o->b = nb;
   memcpy(o->b + o->n, p, len);
   o->n += len;
 }
