@@ -50,7 +50,8 @@
 #include "progress.h"
 
 #define RUN_MT "hd.run"
-#define WS_MT "hd.workspaces"
+#define WS_MT "hd.workspaces"       /* the pool's metatable */
+#define WS_POOL "hd.workspace_pool" /* the pool itself, in the registry */
 
 /* The worker threads' workspaces, kept from one sim.run to the next (a
    study runs in many chunks: fresh memory for every chunk would be paged
@@ -77,7 +78,7 @@ static int ws_pool_gc(lua_State *L)
    taken, NULL past it: give_back returns those). */
 static void take_workspaces(lua_State *L, hd_workspace **ws, int n)
 {
-  lua_getfield(L, LUA_REGISTRYINDEX, WS_MT);
+  lua_getfield(L, LUA_REGISTRYINDEX, WS_POOL);
   ws_pool *p = lua_touserdata(L, -1);
   lua_pop(L, 1);
   for (int k = 0; k < n; k++)
@@ -94,7 +95,7 @@ static void take_workspaces(lua_State *L, hd_workspace **ws, int n)
 /* Return a run's workspaces to the pool (freed if the pool cannot grow). */
 static void give_back(lua_State *L, hd_workspace **ws, int n)
 {
-  lua_getfield(L, LUA_REGISTRYINDEX, WS_MT);
+  lua_getfield(L, LUA_REGISTRYINDEX, WS_POOL);
   ws_pool *p = lua_touserdata(L, -1);
   lua_pop(L, 1);
   for (int k = 0; k < n; k++) {
@@ -654,7 +655,10 @@ void hd_lsim_open_runs(lua_State *L)
   p->n = p->cap = 0;
   hd_lsim_metatable(L, WS_MT, NULL, ws_pool_gc);
   luaL_setmetatable(L, WS_MT);
-  lua_setfield(L, LUA_REGISTRYINDEX, WS_MT);
+  /* under its own key: registry[WS_MT] stays the metatable, which the
+     collector's luaL_checkudata compares against (storing the pool there
+     made __gc fail and leak the pool's workspaces) */
+  lua_setfield(L, LUA_REGISTRYINDEX, WS_POOL);
   hd_lsim_metatable(L, RUN_MT, run_methods, run_gc);
   luaL_setfuncs(L, run_funcs, 0);
 }
