@@ -8,15 +8,22 @@
 #   PATTERN          run only tests whose path contains PATTERN
 #   --fast           `make check`: the C unit tests, the Lua tests and the CLI
 #                    smoke test (tests/cli/test_smoke.sh), in well under a minute
+#   --no-references  without the reference tiers (tests/python/: SymPy and
+#                    SciPy; tests/thesis/: Octave and the golden reproduction),
+#                    which check numbers the full tier checks already: make
+#                    check-asan runs the rest (every C, Lua, CLI and attack
+#                    test) under the sanitizers
 #   --update-golden  tests with golden data (the emitter's fragments in
 #                    tests/golden/*.c, the thesis reproduction's in
 #                    tests/golden/thesis, docs/metrics.md) write it anew instead of
 #                    comparing (HUMPDYN_UPDATE_GOLDEN=1); review with `git diff`
 
 fast=
+norefs=
 while :; do
   case "${1:-}" in
     --fast) fast=1; shift ;;
+    --no-references) norefs=1; shift ;;
     --update-golden) HUMPDYN_UPDATE_GOLDEN=1; export HUMPDYN_UPDATE_GOLDEN; shift ;;
     *) break ;;
   esac
@@ -83,7 +90,9 @@ if [ -n "$fast" ]; then
   [ "$failed" -eq 0 ]
   exit
 fi
-if [ -x "$PY" ] && "$PY" -c 'import sympy' 2>/dev/null; then
+if [ -n "$norefs" ]; then
+  echo "(the reference tiers tests/python/ and tests/thesis/ are not run: --no-references)"
+elif [ -x "$PY" ] && "$PY" -c 'import sympy' 2>/dev/null; then
   for t in tests/python/test_*.py; do
     [ -f "$t" ] && run "python/$(basename "$t")" "$PY" "$t"
   done
@@ -91,7 +100,7 @@ else
   echo "sympy tests need python3-sympy (apt-get install -y python3-sympy)"; failed=$((failed + 1))
 fi
 for t in tests/thesis/test_*.sh; do
-  [ -f "$t" ] && run "thesis/$(basename "$t")" sh "$t"
+  [ -z "$norefs" ] && [ -f "$t" ] && run "thesis/$(basename "$t")" sh "$t"
 done
 # the Slurm test starts daemons as root: only when asked (make check-slurm)
 case "$pattern" in slurm/*)

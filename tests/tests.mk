@@ -24,7 +24,7 @@ check-asan: deps-test
 	$(MAKE) B=build-asan CFLAGS="-O1 -g $(SAN)" LDFLAGS="$(SAN)" build-asan/humpdyn \
 	  $(patsubst $(B)/%,build-asan/%,$(UNIT_BIN))
 	BUILD=build-asan HUMPDYN=build-asan/humpdyn ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 sh tests/run.sh
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 sh tests/run.sh --no-references
 
 # C unit tests link the C core (no Lua host: the bindings are src/l*.c) and
 # the generated models.
