@@ -28,6 +28,12 @@
 ** O(order^2).
 */
 #include <complex.h>
+/* clang 14 has no __builtin_complex, so glibc's complex.h defines no
+   CMPLX there (make fuzz and check-asan builds with clang): the sum is
+   exact for the finite parts used here */
+#ifndef CMPLX
+#define CMPLX(x, y) ((double complex)((double)(x) + I * (double)(y)))
+#endif
 #include <math.h>
 #include <string.h>
 
