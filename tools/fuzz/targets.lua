@@ -100,16 +100,22 @@ end
 -- steps is stopped, not compared (Lua's own would take as long)
 local P = require "hd.pattern"
 local guard = require "hd.guard"
+-- (a call stopped by the budget stops the comparison: the calls before it
+-- spent the budget, so "error" here would not be the matcher's answer)
+local function stopped(e) return tostring(e):find("stopped after", 1, true) ~= nil end
 local function results(f, ...)
   local r = table.pack(pcall(f, ...))
-  if not r[1] then return "error" end
+  if not r[1] then
+    if stopped(r[2]) then error(r[2], 0) end
+    return "error"
+  end
   local out = {}
   for i = 2, r.n do out[#out + 1] = type(r[i]) .. ":" .. tostring(r[i]) end
   return table.concat(out, "|")
 end
 local function all(find, match, gsub, gmatch, s, p)
   local g = {}
-  local ok = pcall(function()
+  local ok, e = pcall(function()
     local n = 0
     for a, b in gmatch(s, p) do
       n = n + 1
@@ -117,6 +123,7 @@ local function all(find, match, gsub, gmatch, s, p)
       if n > 200 then break end
     end
   end)
+  if not ok and stopped(e) then error(e, 0) end
   return table.concat({ results(find, s, p), results(find, s, p, 2), results(find, s, p, -3, true), results(match, s, p),
     results(gsub, s, p, "<%0>"), results(gsub, s, p, "%1"), results(gsub, s, p, { a = "A" }),
     results(gsub, s, p, function(x) return x and (x .. "!") end), ok and table.concat(g, ";") or "error" }, "\n")
