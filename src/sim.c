@@ -424,14 +424,15 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    channels are appended; the Cash-Karp stages (6 n); the channels'
    projections (6 nc), the outputs, and a contact switch's two states and
    derivatives (note_switch)), ints for the
-   channels' offsets, the active laws and the repeated inputs, and the
-   per-input pointers. */
+   channels' offsets, the active laws, the repeated inputs and the slope
+   inputs, and the per-input pointers (the segment's piece, the end of its
+   soft run, the piece read last; the track). */
 static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int ne, int nc, int no)
 {
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
   size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
               (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne);
-  size_t nint = (size_t)(2 * nc + ne + 3 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
+  size_t nint = (size_t)(2 * nc + ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
     return HD_ENOMEM;
@@ -440,7 +441,7 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   if (iv == NULL)
     return HD_ENOMEM;
   ws->ints = iv;
-  const hd_piece **pp = hd_grow(ws->pieces, &ws->pieces_cap, np, sizeof *pp);
+  const hd_piece **pp = hd_grow(ws->pieces, &ws->pieces_cap, 3 * np, sizeof *pp);
   if (pp == NULL)
     return HD_ENOMEM;
   ws->pieces = pp;
@@ -553,6 +554,7 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->live = ws->ints + nc + ne;
   s->copy = s->live + ni;
   s->cs.same_signal = s->copy + 2 * ni;
+  s->deriv = s->cs.same_signal + nc;
   for (int k = 0; k < nc; k++) {
     const hd_channel *ck = &c->channels[k];
     s->cs.same_signal[k] = k;
@@ -576,6 +578,8 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
       s->n_event = 0;
   }
   s->piece = ws->pieces;
+  s->run_last = ws->pieces + (ni > 0 ? ni : 1);
+  s->hint = s->run_last + (ni > 0 ? ni : 1);
   s->track = ws->tracks;
   sim_setup_offsets(s);
 

@@ -46,6 +46,9 @@ typedef struct sim_ctx {
   const hd_piece **piece;   /* per input, the current segment's piece (NULL: z = 0) */
   int *live, n_live;        /* the segment's inputs evaluated at every call */
   int *copy, n_copy;        /* pairs (j, i): input j repeats input i (same piece, same place) */
+  int *deriv;               /* per input: it reads its height profile's derivative (an effective slope) */
+  const hd_piece **run_last; /* per input: the last piece of the soft run its piece starts, or NULL */
+  const hd_piece **hint;    /* per input: the piece of that run it read last (wheels.c's run_piece) */
   int global;               /* evaluate inputs by position (no segments) */
   double *u, *ud, *udd;
   long n_rhs, n_jac, n_accel;

@@ -59,46 +59,68 @@ static double front_axle(const hd_model *m)
   return x_front;
 }
 
-/* The piece of a segment's input at s.  A segment's piece is the one it
-   reads (its own formula, clamped) unless it starts a run of a soft
-   profile's pieces joined smoothly (the segment goes on across those
-   joins: sim_segment_ends), which is read by position within the run. */
-static const hd_piece *soft_run_piece(const hd_profile *tr, const hd_piece *piece, double s)
+/* The piece of a segment's input at s, where the segment's piece `first`
+   starts a run of a soft profile's pieces joined smoothly (first .. last:
+   the segment goes on across those joins, sim_segment_ends): the piece
+   hd_profile_find picks, clamped to the run (past its end, by rounding at
+   the segment's end: its last piece).  The search walks from the piece it
+   found last (*hint), a step or two away at the integration's nearby
+   times; on sorted, contiguous pieces it ends where hd_profile_find's
+   bisection does (the first piece with s <= s1, n - 1 for a NaN). */
+static const hd_piece *run_piece(const hd_profile *tr, const hd_piece *first, const hd_piece *last,
+                                 const hd_piece **hint, double s)
 {
-  size_t k0 = (size_t)(piece - tr->pieces);
-  if (!tr->soft || !hd_profile_soft_join(tr, k0 + 1))
-    return piece;
-  long k = hd_profile_find(tr, s);
-  if (k < 0)
-    k = s < tr->pieces[0].s0 ? (long)k0 : (long)tr->n - 1;
-  if (k < (long)k0)
-    k = (long)k0;
-  while (k > (long)k0 && !hd_profile_soft_join(tr, (size_t)k))
-    k--; /* past the run's end (rounding at the segment's end): its last piece */
+  const hd_piece *p0 = tr->pieces, *pn = tr->pieces + tr->n - 1, *k;
+  if (s < p0->s0) {
+    k = first;
+  } else if (!(s <= pn->s1)) {
+    k = pn;
+  } else {
+    k = *hint;
+    while (k < pn && s > k->s1)
+      k++;
+    while (k > p0 && s <= k[-1].s1)
+      k--;
+    *hint = k;
+  }
+  if (k < first)
+    return first;
+  if (k <= last)
+    return k;
+  while (k > first && !hd_profile_soft_join(tr, (size_t)(k - p0)))
+    k--; /* past the run's end */
+  return k;
+}
+
+/* The last piece of the run of smoothly joined pieces that `piece` starts,
+   or NULL when it starts none (it is read by its own formula, clamped). */
+static const hd_piece *soft_run_last(const hd_profile *tr, const hd_piece *piece)
+{
+  if (piece == NULL || !tr->soft)
+    return NULL;
+  size_t k = (size_t)(piece - tr->pieces);
+  if (!hd_profile_soft_join(tr, k + 1))
+    return NULL;
+  while (hd_profile_soft_join(tr, k + 1))
+    k++;
   return &tr->pieces[k];
 }
 
-/* The piece starts a run of smoothly joined pieces (read by position). */
-static int starts_soft_run(const hd_profile *tr, const hd_piece *piece)
+/* The piece under s of a profile read by position (no segment), NULL off
+   the road. */
+static const hd_piece *profile_piece(const hd_profile *tr, double s)
 {
-  return piece != NULL && tr->soft && hd_profile_soft_join(tr, (size_t)(piece - tr->pieces) + 1);
+  long k = hd_profile_find(tr, s);
+  return k < 0 ? NULL : &tr->pieces[k];
 }
 
-/* z, v dz/ds and (udd not NULL) v^2 d2z/ds2 of one input at s; deriv: the
-   input is the profile's derivative (dz, v d2z/ds2 and 0: the third
-   derivative, which only the Jacobian's df/dt would use, is not kept). */
-static inline void input_value(const hd_profile *tr, const hd_piece *piece, int global, int deriv, double v,
-                               double s, double *u, double *ud, double *udd)
+/* z, v dz/ds and (udd not NULL) v^2 d2z/ds2 of one input at s on piece p
+   (NULL: off the road, z = 0); deriv: the input is the profile's
+   derivative (dz, v d2z/ds2 and 0: the third derivative, which only the
+   Jacobian's df/dt would use, is not kept). */
+static inline void input_value(const hd_piece *p, int deriv, double v, double s, double *u, double *ud, double *udd)
 {
   double z = 0.0, dz = 0.0, ddz = 0.0;
-  const hd_piece *p = NULL;
-  if (global) {
-    long k = hd_profile_find(tr, s);
-    if (k >= 0)
-      p = &tr->pieces[k];
-  } else if (piece != NULL) {
-    p = soft_run_piece(tr, piece, s);
-  }
   if (p != NULL)
     hd_piece_formula(p, s, &z, &dz, udd != NULL || deriv ? &ddz : NULL);
   if (deriv) {
@@ -121,26 +143,30 @@ static inline void input_value(const hd_profile *tr, const hd_piece *piece, int 
    tracks are alike) copy its values, and those off the road or on a flat
    keep the constant values set at the segment's start.  A live entry
    -(j + 1) is an input read through input_value (an effective slope taken
-   as the height's derivative, or a run of a soft profile's pieces).
+   as the height's derivative, or a run of a soft profile's pieces read by
+   position: run_piece).
    (Called for every right-hand side: the pointers are read once.) */
 static inline void eval_inputs(sim_ctx *s, double t, int all)
 {
   const double v = s->v, *off = s->off;
   double *restrict u = s->u, *restrict ud = s->ud, *restrict udd = s->udd;
   if (s->global) {
-    for (int j = 0; j < s->n_input; j++)
-      input_value(s->track[j], NULL, 1, derivative_of_height(s->m, s->c->road, j, s->track[j]), v,
-                  v * t - off[j], &u[j], &ud[j], all ? &udd[j] : NULL);
+    for (int j = 0; j < s->n_input; j++) {
+      double sj = v * t - off[j];
+      input_value(profile_piece(s->track[j], sj), derivative_of_height(s->m, s->c->road, j, s->track[j]), v, sj,
+                  &u[j], &ud[j], all ? &udd[j] : NULL);
+    }
     return;
   }
   const int n_live = s->n_live, n_copy = s->n_copy, *live = s->live, *copy = s->copy;
-  const hd_piece *const *piece = s->piece;
+  const hd_piece *const *piece = s->piece, *const *run_last = s->run_last;
   for (int k = 0; k < n_live; k++) {
     int j = live[k];
     if (j < 0) {
       j = -j - 1;
-      input_value(s->track[j], piece[j], 0, derivative_of_height(s->m, s->c->road, j, s->track[j]), v,
-                  v * t - off[j], &u[j], &ud[j], all ? &udd[j] : NULL);
+      double sj = v * t - off[j];
+      const hd_piece *p = run_last[j] != NULL ? run_piece(s->track[j], piece[j], run_last[j], &s->hint[j], sj) : piece[j];
+      input_value(p, s->deriv[j], v, sj, &u[j], &ud[j], all ? &udd[j] : NULL);
       continue;
     }
     double z, dz, ddz;
@@ -196,27 +222,43 @@ static int constant_piece(const hd_piece *p)
   return p == NULL || (p->kind == HD_PIECE_LINE && p->c[1] == 0.0);
 }
 
+/* Two runs of soft pieces (first .. last each) with the same formulas, bit
+   for bit: read at the same place they give the same values. */
+static int same_run(const hd_piece *a, const hd_piece *a_last, const hd_piece *b, const hd_piece *b_last)
+{
+  if (a_last - a != b_last - b)
+    return 0;
+  for (; a <= a_last; a++, b++)
+    if (!same_piece(a, b))
+      return 0;
+  return 1;
+}
+
 /* The segment's plan (see eval_inputs), with the constant inputs' values
    set, at time tm inside it.  Inputs are copied only from one of the same
-   kind (height or derivative) that reads the same piece the same way (a
-   run of soft pieces: on the same profile). */
+   kind (height or derivative) that reads the same piece, or the same run
+   of soft pieces, at the same place (the left and right tracks of a
+   tandem or fitted profile are separate profiles, alike piece for piece
+   on a road whose tracks are). */
 static void plan_inputs(sim_ctx *s, double tm)
 {
   s->n_live = s->n_copy = 0;
   for (int j = 0; j < s->n_input; j++) {
-    const hd_piece *pj = s->piece[j];
+    const hd_piece *pj = s->piece[j], *lj = soft_run_last(s->track[j], pj);
     int deriv = derivative_of_height(s->m, s->c->road, j, s->track[j]);
-    int slow = deriv || starts_soft_run(s->track[j], pj);
-    if (constant_piece(pj) && !starts_soft_run(s->track[j], pj)) {
-      input_value(s->track[j], pj, 0, deriv, s->v, s->v * tm - s->off[j], &s->u[j], &s->ud[j], &s->udd[j]);
+    s->deriv[j] = deriv;
+    s->run_last[j] = lj;
+    s->hint[j] = pj;
+    if (constant_piece(pj) && lj == NULL) {
+      input_value(pj, deriv, s->v, s->v * tm - s->off[j], &s->u[j], &s->ud[j], &s->udd[j]);
       continue;
     }
     int from = -1;
     for (int k = 0; k < s->n_live && from < 0; k++) {
       int i = s->live[k] < 0 ? -s->live[k] - 1 : s->live[k];
-      if (same_bits(s->off[i], s->off[j]) && same_piece(s->piece[i], pj) &&
-          derivative_of_height(s->m, s->c->road, i, s->track[i]) == deriv &&
-          (s->track[i] == s->track[j] || (!starts_soft_run(s->track[i], s->piece[i]) && !starts_soft_run(s->track[j], pj))))
+      const hd_piece *li = s->run_last[i];
+      if (same_bits(s->off[i], s->off[j]) && s->deriv[i] == deriv && (li == NULL) == (lj == NULL) &&
+          (lj == NULL ? same_piece(s->piece[i], pj) : same_run(s->piece[i], li, pj, lj)))
         from = i;
     }
     if (from >= 0) {
@@ -224,7 +266,7 @@ static void plan_inputs(sim_ctx *s, double tm)
       s->copy[2 * s->n_copy + 1] = from;
       s->n_copy++;
     } else {
-      s->live[s->n_live++] = slow ? -(j + 1) : j;
+      s->live[s->n_live++] = deriv || lj != NULL ? -(j + 1) : j;
     }
   }
 }
@@ -243,7 +285,8 @@ void hd_inputs_at(const hd_model *m, const hd_road *road, double v, double t, do
   for (int j = 0; j < m->type->n_input; j++) {
     double off;
     const hd_profile *tr = input_track(m, road, j, x_front, &off);
-    input_value(tr, NULL, 1, derivative_of_height(m, road, j, tr), v, v * t - off, &u[j], &ud[j], &udd[j]);
+    input_value(profile_piece(tr, v * t - off), derivative_of_height(m, road, j, tr), v, v * t - off, &u[j], &ud[j],
+                &udd[j]);
   }
 }
 
@@ -255,7 +298,7 @@ void sim_select_pieces(sim_ctx *s, double tm)
     const hd_profile *pr = s->track[j];
     long k = hd_profile_find(pr, s->v * tm - s->off[j]);
     while (k > 0 && hd_profile_soft_join(pr, (size_t)k))
-      k--; /* the start of a run of smoothly joined pieces (soft_run_piece) */
+      k--; /* the start of a run of smoothly joined pieces (run_piece) */
     s->piece[j] = k < 0 ? NULL : &pr->pieces[k];
   }
   plan_inputs(s, tm);
