@@ -17,24 +17,34 @@ static void eval_events(sim_ctx *s, double t, const double *y, double *g)
 }
 
 /* The earliest crossing of an active switching function in (ta, tb], by
-   bisection on the interpolated state; tb if none. */
+   bisection on the interpolated state; tb if none.  Every bisection of a
+   call starts from the same interval, so the midpoints of its first
+   iterations are those of the one before it as long as their halves were
+   the same (left and right wheels of a symmetric car switch together):
+   the switching functions at each midpoint of the last path are kept
+   (path_t, path_g) and taken again where the midpoint is the same number,
+   the same values they would be computed to. */
 double sim_find_event(sim_ctx *s, double ta, double tb, const double *y0, const double *f0, const double *a0,
                       const double *y1, const double *f1, const double *a1)
 {
   double te = tb;
-  int finite = -1;
-  for (int k = 0; k < s->n_event; k++) {
+  int finite = -1, ne = s->n_event, n_path = 0;
+  for (int k = 0; k < ne; k++) {
     if (!s->active[k] || (s->g0[k] >= 0.0) == (s->g1[k] >= 0.0))
       continue;
     double lo = ta, hi = tb;
     int side = s->g0[k] >= 0.0;
-    for (int it = 0; it < 100 && hi - lo > 1e-13 * (1.0 + fabs(hi)); it++) {
-      double mid = 0.5 * (lo + hi);
-      if (finite < 0)
-        finite = sim_finite_pair(s->n_state, a0, a1);
-      sim_interpolate(s->n_state, ta, tb, mid, y0, f0, a0, y1, f1, a1, finite, s->yi);
-      eval_events(s, mid, s->yi, s->gm);
-      if ((s->gm[k] >= 0.0) == side)
+    for (int it = 0; it < SIM_BISECTIONS && hi - lo > 1e-13 * (1.0 + fabs(hi)); it++) {
+      double mid = 0.5 * (lo + hi), *g = s->path_g + (size_t)it * (size_t)ne;
+      if (it >= n_path || s->path_t[it] != mid) {
+        if (finite < 0)
+          finite = sim_finite_pair(s->n_state, a0, a1);
+        sim_interpolate(s->n_state, ta, tb, mid, y0, f0, a0, y1, f1, a1, finite, s->yi);
+        eval_events(s, mid, s->yi, g);
+        s->path_t[it] = mid;
+        n_path = it + 1;
+      }
+      if ((g[k] >= 0.0) == side)
         lo = mid;
       else
         hi = mid;

@@ -423,7 +423,8 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    channels' da/dx (n_model); the model's Jacobian and a derivative when
    channels are appended; the Cash-Karp stages (6 n); the channels'
    projections (6 nc), the outputs, and a contact switch's two states and
-   derivatives (note_switch)), ints for the
+   derivatives (note_switch); the bisection's path (SIM_BISECTIONS (ne +
+   1))), ints for the
    channels' offsets, the active laws, the repeated inputs and the slope
    inputs, and the per-input pointers (the segment's piece, the end of its
    soft run, the piece read last; the track). */
@@ -431,7 +432,8 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
 {
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
   size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
-              (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne);
+              (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne) +
+              (size_t)SIM_BISECTIONS * (size_t)(ne + 1);
   size_t nint = (size_t)(2 * nc + ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
@@ -538,6 +540,8 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->fr = s->al + n;
   s->ar = s->fr + n;
   s->gsw = s->ar + n;
+  s->path_t = s->gsw + ne;
+  s->path_g = s->path_t + SIM_BISECTIONS;
   s->cs.ch = c->channels;
   s->cs.n = nc;
   s->cs.states = c->solver.channel_states && nc > 0;

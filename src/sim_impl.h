@@ -31,6 +31,9 @@ typedef struct sim_channels {
   double *g;      /* n_model scratch: da/dx of a channel's input */
 } sim_channels;
 
+/* The most bisections locating one switch (events.c). */
+#define SIM_BISECTIONS 100
+
 /* One case being integrated. */
 typedef struct sim_ctx {
   const hd_case *c;
@@ -57,6 +60,8 @@ typedef struct sim_ctx {
   int *active;              /* which are real kinks at this case's parameters */
   double *g0, *g1, *gm;     /* at the step start, end, and a bisection point */
   double *yi;               /* scratch state for the bisection */
+  double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
+                               (SIM_BISECTIONS and SIM_BISECTIONS n_event) */
   int events_started;
   /* the channels weighed on the samples afterwards (sim_weigh_samples):
      the breakpoints noted so far (in ws->brk), the outputs' scratch, and
