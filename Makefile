@@ -95,10 +95,11 @@ $(B)/obj/%.o: src/%.c | check-deps
 	$(CC) $(WARN) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) -c -o $@ $<
 
 # The simulator's inner loops (the stepper's stages, the dense output, the
-# weighting filters over the samples) are
-# element-wise: -O3 vectorises them and keeps every element's arithmetic,
-# so the numbers are those of -O2.
-$(B)/obj/rkck.o $(B)/obj/dense.o $(B)/obj/channels.o $(B)/obj/metrics.o: OPT = -O3
+# weighting filters over the samples, the wheel inputs, the event
+# bisection) are element-wise: -O3 vectorises and inlines them and keeps
+# every element's arithmetic (no -ffast-math, no contraction in ISO C), so
+# the numbers are those of -O2.
+$(B)/obj/rkck.o $(B)/obj/dense.o $(B)/obj/channels.o $(B)/obj/metrics.o $(B)/obj/wheels.o $(B)/obj/events.o: OPT = -O3
 
 $(B)/obj/embedded.o: $(B)/embedded.c
 	@mkdir -p $(@D)
