@@ -113,6 +113,9 @@ local function value_of(field, c, default)
   return field
 end
 
+-- The built roads a study keeps across its cases{} blocks (run_cases).
+local ROADS_KEPT = 2048
+
 -- A key for a road description and input (roads are built once per key):
 -- the numbers as their 8 bytes (exact, and far cheaper than decimal text;
 -- the key is only compared and hashed), each pack after its count.  A
@@ -336,7 +339,12 @@ function M.run_cases(ctx, spec)
   local colentry = {} -- metric column -> catalogue entry
   local models_by = {}
   local groups, order = {}, {}
-  local roads, road_pieces = {}, {}
+  -- built roads are kept for the study's later cases{} blocks too (the
+  -- corrected figures share roads: an enveloping tyre's road takes tens of
+  -- ms to build, on the thread that feeds the workers); at most
+  -- ROADS_KEPT of them, then the cache starts afresh
+  if not ctx.roads or ctx.roads.n > ROADS_KEPT then ctx.roads = { n = 0, by = {}, pieces = {} } end
+  local roads, road_pieces = ctx.roads.by, ctx.roads.pieces
   local params_by = {}
   ctx.noted = ctx.noted or {}
   local rows = {}
@@ -399,6 +407,7 @@ function M.run_cases(ctx, spec)
       end
       roads[key] = croad
       road_pieces[croad] = croad:count()
+      ctx.roads.n = ctx.roads.n + 1
       -- once per kind of note in the whole study, not once per gap
       local notes = { road.note(desc, input) or false, road.radius_note(desc, input, R, "cases{} tire_radius") or false }
       for _, n in ipairs(notes) do
