@@ -7,8 +7,9 @@
 -- the isotropic coherence, three realisations each), once as it is and
 -- once with a Watts hump (an arc 3.7 m long and 10 cm high) laid in its
 -- middle: the same realisation cut at 50 m, the hump between the halves.
--- The driver's Wk-weighted VDV (vertical, ISO 2631-1; the multi-axis a_v
--- comes with issue 14) is a fourth-power dose, VDV^4 = integral of a_w^4,
+-- The driver's Wk-weighted VDV (vertical, ISO 2631-1: the thesis car's
+-- seat moves vertically only; the ride model's multi-axis a_v is in
+-- design_map.lua) is a fourth-power dose, VDV^4 = integral of a_w^4,
 -- so the hump's extra dose is
 --     VDV_extra = (VDV_with^4 - VDV_road^4)^(1/4),
 -- compared with the VDV of the same hump on a smooth road.  The wheel
@@ -81,7 +82,7 @@ for _, cls in ipairs(CLASSES) do
   txt[#txt + 1] = string.format("class %s: road %.2f, with the hump %.2f (extra %.2f)", cls, r.vdv_road, r.vdv_humped, r.vdv_extra)
 end
 local a30, d30 = at("A", 30), at("D", 30)
-section { id = "baseline", title = "The hump against the road's own dose",
+section { id = "baseline", thesis = false, title = "The hump against the road's own dose",
   claim = "On a smooth road a hump's dose is all there is; on a rough road it adds to the road's own.",
   verdict = { status = "supported",
     evidence = string.format("At 30 km/h (m/s^1.75, means of %d realisations of 100 m): %s; the hump alone on a smooth road %.2f. " ..
