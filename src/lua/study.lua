@@ -330,7 +330,6 @@ local function fill_row(ctx, info, r, shard, colentry)
   end
 end
 
--- Run a cases{} specification; returns Results.
 -- The fields cases{} reads (any of them may be a function of the case);
 -- anything else is a mistake, refused rather than ignored.
 local CASE_FIELDS = {}
@@ -339,6 +338,8 @@ for _, k in ipairs({ "model", "vary", "list", "set", "road", "input", "tire_radi
                      "exact_jerk" }) do
   CASE_FIELDS[k] = true
 end
+
+-- Run a cases{} specification; returns Results.
 
 function M.run_cases(ctx, spec)
   if type(spec) ~= "table" then die("cases{...} takes a table") end
