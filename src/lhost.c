@@ -13,8 +13,13 @@
 **   host.hash(text) -> 16 hex digits (FNV-1a, 64 bit): a cache key, not a MAC
 **   host.base64(data) -> the standard base64 text (RFC 4648, padded): the
 **     report's embedded figures (megabytes: a Lua loop takes seconds)
+**   host.rows(rows, n, kind) -> the text of a table's rows, each followed by
+**     a newline, their first n fields: kind "csv" as hd.csv writes a field,
+**     "dat" as gnuplot's data blocks (hd.plot); the outputs' tens of
+**     thousands of numbers are formatted here, not one string.format each
 **   host.model_abi                               (HD_MODEL_ABI)
 */
+#include <ctype.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -181,8 +186,100 @@ static int l_base64(lua_State *L)
   return 1;
 }
 
+/* One field of host.rows, the value on top of the stack (above b's box),
+   into b (the value popped).  csv: nil empty, NaN "nan", zero "0", an
+   integer as tostring, a float %.10g, anything else its tostring, quoted
+   ("" for ") where it holds a comma, a quote or a newline.  dat: nil and
+   NaN "NaN", a number %.10g, anything else its tostring with white space
+   as "_".  (A luaL_Buffer's box must be on top at each of its calls:
+   numbers are formatted and popped first, texts added by luaL_addvalue.) */
+static void row_field(lua_State *L, luaL_Buffer *b, int dat)
+{
+  char num[64];
+  int t = lua_type(L, -1);
+  if (t == LUA_TNIL) {
+    lua_pop(L, 1);
+    if (dat)
+      luaL_addstring(b, "NaN");
+    return;
+  }
+  if (t == LUA_TNUMBER && (dat || !lua_isinteger(L, -1))) {
+    double v = lua_tonumber(L, -1);
+    lua_pop(L, 1);
+    if (v != v)
+      luaL_addstring(b, dat ? "NaN" : "nan");
+    else if (!dat && v == 0)
+      luaL_addchar(b, '0');
+    else {
+      snprintf(num, sizeof num, "%.10g", v);
+      luaL_addstring(b, num);
+    }
+    return;
+  }
+  if (t == LUA_TNUMBER && lua_tointeger(L, -1) == 0) {
+    lua_pop(L, 1);
+    luaL_addchar(b, '0'); /* csv: an integer zero */
+    return;
+  }
+  size_t n;
+  const char *s = luaL_tolstring(L, -1, &n);
+  lua_remove(L, -2); /* the value; its text stays on top */
+  int change = 0;
+  for (size_t i = 0; i < n && !change; i++)
+    change = dat ? isspace((unsigned char)s[i]) != 0 : s[i] == ',' || s[i] == '"' || s[i] == '\n';
+  if (change) { /* the text changed, in a buffer of its own above it */
+    luaL_Buffer q;
+    luaL_buffinit(L, &q);
+    if (!dat)
+      luaL_addchar(&q, '"');
+    for (size_t i = 0; i < n; i++) {
+      char c = s[i];
+      if (dat && isspace((unsigned char)c))
+        c = '_';
+      if (!dat && c == '"')
+        luaL_addchar(&q, '"');
+      luaL_addchar(&q, c);
+    }
+    if (!dat)
+      luaL_addchar(&q, '"');
+    luaL_pushresult(&q);
+    lua_remove(L, -2); /* the original text */
+  }
+  luaL_addvalue(b);
+}
+
+/* rows(rows, n, kind) -> text (see the file's comment). */
+static int l_rows(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_Integer n = luaL_checkinteger(L, 2);
+  static const char *const kinds[] = {"csv", "dat", NULL};
+  int dat = luaL_checkoption(L, 3, NULL, kinds);
+  lua_settop(L, 3);
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  for (lua_Integer r = 1;; r++) {
+    int t = lua_geti(L, 1, r);
+    lua_pop(L, 1);
+    if (t == LUA_TNIL)
+      break;
+    for (lua_Integer i = 1; i <= n; i++) {
+      if (i > 1)
+        luaL_addchar(&b, dat ? ' ' : ',');
+      lua_geti(L, 1, r);
+      lua_geti(L, -1, i);
+      lua_remove(L, -2);
+      row_field(L, &b, dat);
+    }
+    luaL_addchar(&b, '\n');
+  }
+  luaL_pushresult(&b);
+  return 1;
+}
+
 static const luaL_Reg host_funcs[] = {
   {"base64", l_base64},
+  {"rows", l_rows},
   {"embedded", l_embedded},
   {"embedded_names", l_embedded_names},
   {"gen_dir", l_gen_dir},

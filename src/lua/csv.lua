@@ -1,31 +1,16 @@
 -- src/lua/csv.lua (hd.csv): CSV text with a header row.  Numbers are
 -- written with 10 significant digits (%.10g), so outputs compare across
--- runs; nil becomes an empty field.
+-- runs; nil becomes an empty field, NaN "nan", a zero "0", an integer its
+-- digits, and a text holding a comma, a quote or a newline is quoted.
 
 local M = {}
+local host = require "hd.host"
 
-local function field(v)
-  if v == nil then return "" end
-  if type(v) == "number" then
-    if v ~= v then return "nan" end
-    if v == 0 then return "0" end
-    if math.type(v) == "integer" then return tostring(v) end
-    return string.format("%.10g", v)
-  end
-  local s = tostring(v)
-  if s:find('[,"\n]') then s = '"' .. s:gsub('"', '""') .. '"' end
-  return s
-end
-
--- rows: list of lists in header order.
+-- rows: list of lists in header order.  The rows' text is made in C
+-- (hd.host.rows: the reproduction writes tens of thousands of numbers;
+-- tests/lua/test_rows.lua checks it against these rules written in Lua).
 function M.format(header, rows)
-  local out = { table.concat(header, ",") }
-  for _, r in ipairs(rows) do
-    local f = {}
-    for i = 1, #header do f[i] = field(r[i]) end
-    out[#out + 1] = table.concat(f, ",")
-  end
-  return table.concat(out, "\n") .. "\n"
+  return table.concat(header, ",") .. "\n" .. host.rows(rows, #header, "csv")
 end
 
 -- Parse CSV text into header and rows of strings (no quoted newlines).

@@ -20,19 +20,10 @@ local function quote(s)
   return '"' .. tostring(s):gsub("[\r\n]", " "):gsub("\\", "\\\\"):gsub('"', '\\"') .. '"'
 end
 
+-- A data block: its header, then each row's fields (nil and NaN as NaN,
+-- numbers %.10g, texts with white space as _), made in C (hd.host.rows).
 local function data_text(header, rows)
-  local out = { "# " .. table.concat(header, " ") }
-  for _, r in ipairs(rows) do
-    local f = {}
-    for i = 1, #header do
-      local v = r[i]
-      if v == nil or (type(v) == "number" and v ~= v) then f[i] = "NaN"
-      elseif type(v) == "number" then f[i] = string.format("%.10g", v)
-      else f[i] = tostring(v):gsub("%s", "_") end
-    end
-    out[#out + 1] = table.concat(f, " ")
-  end
-  return table.concat(out, "\n") .. "\n"
+  return "# " .. table.concat(header, " ") .. "\n" .. require("hd.host").rows(rows, #header, "dat")
 end
 
 local found

@@ -1,0 +1,62 @@
+-- tests/lua/test_rows.lua: hd.host.rows, the C formatter of CSV rows
+-- (hd.csv) and gnuplot data blocks (hd.plot), against the rules written
+-- in Lua (what both modules did before it): every kind of value, holes,
+-- rows shorter and longer than the header, texts to quote or to join.
+local T = require "testlib"
+local host = require "hd.host"
+local csv = require "hd.csv"
+
+local function csv_field(v)
+  if v == nil then return "" end
+  if type(v) == "number" then
+    if v ~= v then return "nan" end
+    if v == 0 then return "0" end
+    if math.type(v) == "integer" then return tostring(v) end
+    return string.format("%.10g", v)
+  end
+  local s = tostring(v)
+  if s:find('[,"\n]') then s = '"' .. s:gsub('"', '""') .. '"' end
+  return s
+end
+
+local function dat_field(v)
+  if v == nil or (type(v) == "number" and v ~= v) then return "NaN" end
+  if type(v) == "number" then return string.format("%.10g", v) end
+  return (tostring(v):gsub("%s", "_"))
+end
+
+local function reference(rows, n, field, sep)
+  local out = {}
+  for _, r in ipairs(rows) do
+    local f = {}
+    for i = 1, n do f[i] = field(r[i]) end
+    out[#out + 1] = table.concat(f, sep) .. "\n"
+  end
+  return table.concat(out)
+end
+
+local shown = setmetatable({}, { __tostring = function() return "a, \"shown\"\tvalue" end })
+local values = { 0, -0.0, 0.0, 1, -7, math.maxinteger, math.mininteger, 1.5, -2.25e-300, 1 / 3, 2 ^ 60, 1e21,
+                 math.huge, -math.huge, 0 / 0, -(0 / 0), 123456789012, 0.1 + 0.2, "plain", "with,comma",
+                 'with "quotes"', "two\nlines", "tab\there", " spaced out ", "", true, false, shown }
+local rng = 12345
+local function rand(n) rng = (rng * 1103515245 + 12345) % 2147483648 return rng % n + 1 end
+local rows = {}
+for r = 1, 400 do
+  local row = {}
+  for i = 1, 7 do
+    if rand(6) > 1 then row[i] = values[rand(#values)] end -- holes too
+  end
+  rows[r] = row
+end
+rows[#rows + 1] = {} -- an empty row
+for _, n in ipairs({ 0, 1, 5, 7, 9 }) do
+  T.eq(host.rows(rows, n, "csv"), reference(rows, n, csv_field, ","),
+    string.format("CSV rows of %d fields as the Lua rules write them", n))
+  T.eq(host.rows(rows, n, "dat"), reference(rows, n, dat_field, " "),
+    string.format("data rows of %d fields as the Lua rules write them", n))
+end
+T.eq(host.rows({}, 3, "csv"), "", "no rows: no text")
+T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
+T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
+return T.done()
