@@ -212,6 +212,8 @@ static void weights_over(const hd_filter_step *fs, double h, mode_weights *w)
   }
 }
 
+/* A modal filter at rest: its pole pairs and residues loaded two modes per
+   vector, its states zero, and the weights of one sample interval. */
 static HD_INLINE void modal_init(modal_filter *mf, const hd_filter_step *fs)
 {
   mf->fs = fs;
@@ -236,6 +238,9 @@ static HD_INLINE void modal_output(const modal_filter *mf, double a, double j, d
   *yd = mf->fs->CB * a + mf->fs->D * j + (yds[0] + yds[1]);
 }
 
+/* One sample interval of every mode: z <- E z + W (a0, j0, a1, j1), the
+   exact response of each first-order mode to the cubic Hermite input
+   (value and jerk at both ends), two modes per vector. */
 static HD_INLINE void modal_advance(modal_filter *mf, const mode_weights *w, double a0, double j0, double a1, double j1)
 {
   v2d va = {a0, a0}, vj = {j0, j0}, va1 = {a1, a1}, vj1 = {j1, j1};
@@ -446,6 +451,9 @@ static HD_INLINE void weigh_kind(int kind, int quad, int ng, const int *idx, int
   }
 }
 
+/* Weigh a group of channels that share a filter, by the filter's kind:
+   none (the quadratures only), modal (with or without quadratures) or the
+   state-space form of a repeated pole. */
 static void weigh_group(int quad, int ng, const int *idx, int nc, const hd_filter_step *fs, double *chan, size_t n,
                         double dt, const double *brk, size_t n_brk)
 {

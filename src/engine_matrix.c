@@ -22,6 +22,9 @@ typedef struct layout {
   size_t A, B, G, H, Oq, Ov, Oa, Ou, Oud, ix, iy, size;
 } layout;
 
+/* Where each block lives in the work vector of the matrix engine:
+   M^-1 K and M^-1 C (A, B), the input terms (G, H) and the output rows,
+   after the three sizes n, m, o at its start. */
 static layout make_layout(int n, int m, int o)
 {
   layout L;
@@ -71,6 +74,8 @@ static void matrix_rhs(const double *x, const double *u, const double *ud, const
   accel(&L, w, x, u, ud, dxdt + L.n);
 }
 
+/* The exact Jacobian of the first-order form [qdot; A q + B qdot + G ud +
+   H udd] and its time derivative through the inputs' rates. */
 static void matrix_jacobian(const double *x, const double *u, const double *ud, const double *udd,
                             const double *w, double *dfdx, double *dfdt)
 {
@@ -111,6 +116,8 @@ static void matrix_state_accel(const double *x, const double *u, const double *u
   }
 }
 
+/* Outputs as rows over q, qdot, qddot and the inputs; the accelerations
+   come from accel() into a stack or heap buffer. */
 static void matrix_outputs(const double *x, const double *u, const double *ud, const double *w, double *y)
 {
   layout L = layout_of(w);

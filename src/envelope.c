@@ -182,6 +182,9 @@ static int is_jump(const node *a, const node *b)
   return fabs(b->t - a->t) > 4.0 * (b->s - a->s) + 1e-12;
 }
 
+/* Bisect to the kink of the envelope between a and b (where the tyre's
+   contact jumps from one piece to the next): the node there, with the
+   slope on its left kept as dl. */
 static node locate_kink(const hd_profile *surf, double R, node a, node b)
 {
   for (int it = 0; it < 200 && b.s - a.s > 1e-13; it++) {

@@ -83,6 +83,10 @@ static void push_array(lua_State *L, const double *a, size_t n)
   }
 }
 
+/* bench.handwritten_case(road, v, t_end, n, stepper, rtol, atol): the
+   hand-written Appendix B model in a plain gsl_odeiv2_driver_apply loop
+   over the road by position (hd_bench_handwritten_case), with its CPU
+   time and right-hand-side calls (nil and a message if it failed). */
 static int l_handwritten_case(lua_State *L)
 {
   const hd_road *road = hd_lsim_road(L, 1);

@@ -21,6 +21,7 @@ static double *flat(lua_State *L, int idx, int count)
   return hd_lsim_numbers(L, idx, NULL, count);
 }
 
+/* eigen.undamped(n, M, K): natural frequencies (Hz) and mode shapes. */
 static int l_undamped(lua_State *L)
 {
   int n = (int)luaL_checkinteger(L, 1);
@@ -57,6 +58,8 @@ static void push_complex(lua_State *L, double complex z)
   lua_rawseti(L, -2, 2);
 }
 
+/* eigen.damped(n, M, C, K): the eigenvalues of the first-order form and
+   their coordinate vectors. */
 static int l_damped(lua_State *L)
 {
   int n = (int)luaL_checkinteger(L, 1), N = 2 * n;
@@ -86,6 +89,8 @@ static int l_damped(lua_State *L)
   return 1;
 }
 
+/* eigen.frf(n, M, C, K, w, f): the complex response q to a harmonic
+   force f at w rad/s. */
 static int l_frf(lua_State *L)
 {
   int n = (int)luaL_checkinteger(L, 1);

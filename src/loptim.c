@@ -71,6 +71,9 @@ static double *bounds(lua_State *L, int t, const char *k, int *n)
   return a;
 }
 
+/* optim.new{lo =, hi =, design =, ...}: an optimiser in ask-and-tell
+   form over the box [lo, hi] (hd_opt_new with the options read from the
+   table; defaults from hd_opt_spec_default). */
 static int l_new(lua_State *L)
 {
   int n, n_hi;
@@ -108,6 +111,8 @@ static int l_new(lua_State *L)
   return 1;
 }
 
+/* opt:ask(): the points to evaluate next, as {id =, x = {...}} (all of
+   them at once, so a pool can run them together). */
 static int opt_ask(lua_State *L)
 {
   lopt *p = check_opt(L);
@@ -181,6 +186,8 @@ static int opt_best(lua_State *L)
   return 2;
 }
 
+/* opt:info(id): the phase (design or simplex), start and run of an
+   evaluation. */
 static int opt_info(lua_State *L)
 {
   lopt *p = check_opt(L);
@@ -193,6 +200,8 @@ static int opt_info(lua_State *L)
   return 3;
 }
 
+/* opt:starts(): per start how it ended, its best evaluation, its runs and
+   its evaluations. */
 static int opt_starts(lua_State *L)
 {
   lopt *p = check_opt(L);

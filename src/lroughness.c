@@ -33,6 +33,9 @@ static void push_array(lua_State *L, const double *a, size_t n)
   }
 }
 
+/* roughness.generate{gd0 =, n0 =, waviness =, length =, ...}: two tracks
+   of an ISO 8608 random road (hd_roughness_generate), with defaults for
+   the fields not given. */
 static int l_generate(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);

@@ -108,6 +108,8 @@ static int metric_arg(lua_State *L, int idx)
   return id;
 }
 
+/* sim.metric_column(key, subject [, weighting]): a catalogue entry's
+   column name for an output (or law), however long it is. */
 static int l_metric_column(lua_State *L)
 {
   int id = metric_arg(L, 1);
@@ -146,6 +148,8 @@ static void set_int(lua_State *L, const char *k, lua_Integer v)
   lua_setfield(L, -2, k);
 }
 
+/* sim.solver_defaults(): the C core's default solver settings, so that
+   Lua never restates them. */
 static int l_solver_defaults(lua_State *L)
 {
   hd_solver so;
@@ -165,6 +169,8 @@ static int l_solver_defaults(lua_State *L)
   return 1;
 }
 
+/* sim.weighting(name, f): the gain and phase of a frequency weighting at
+   f Hz. */
 static int l_weighting(lua_State *L)
 {
   hd_filter f;
@@ -224,6 +230,9 @@ static void push_catalogue(lua_State *L)
   }
 }
 
+/* The C core's constants in the module table: status codes, the channel
+   layout (CH), the piece kinds (PIECE) and the thesis's window and
+   wheelbase, so that Lua never restates them. */
 static void push_constants(lua_State *L)
 {
   lua_createtable(L, 0, HD_STATUS_COUNT);

@@ -15,6 +15,8 @@
 
 #include "humpdyn/version.h"
 
+/* version.info(): humpdyn's version, its git description and date, Lua's
+   version of the build, and the GSL and libmatio it runs with. */
 static int l_info(lua_State *L)
 {
   int major = 0, minor = 0, release = 0;

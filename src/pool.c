@@ -31,6 +31,8 @@ typedef struct worker_arg {
   int id;
 } worker_arg;
 
+/* Take the next case until none is left or the stop flag is set, then
+   tell the caller, who waits until no worker is active. */
 static void *worker(void *arg)
 {
   pool *p = ((worker_arg *)arg)->p;

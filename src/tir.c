@@ -155,6 +155,9 @@ static int number(span v, double *x)
   return 1;
 }
 
+/* One KEY = VALUE line of the current section: a unit of [UNITS] or one
+   of the keys humpdyn reads (hd_tir_keys), each given once and finite;
+   other keys are ignored. */
 static hd_status assign(parse *ps, span key, span value, int line)
 {
   if (is_word(ps->section, "UNITS")) {

@@ -74,6 +74,9 @@ static void scale(hd_filter *f, double k)
   f->gain *= k;
 }
 
+/* A weighting from its row of parameters (ISO 2631-1 Annex A, ISO 8041):
+   the band-limiting high- and low-pass, the a-v transition where f4 is
+   finite, the upward step where f5 is, and the gain K. */
 static void iso_filter(const params *p, hd_filter *f)
 {
   double w1 = TWO_PI * p->f1, w2 = TWO_PI * p->f2;

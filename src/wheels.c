@@ -202,6 +202,8 @@ static int same_bits(double x, double y)
   return memcmp(&x, &y, sizeof x) == 0;
 }
 
+/* Two pieces with the same formula over the same interval, bit for bit
+   (so that one input's value can be copied to the other). */
 static int same_piece(const hd_piece *a, const hd_piece *b)
 {
   if (a == b)
