@@ -22,9 +22,9 @@ typedef struct layout {
   size_t A, B, G, H, Oq, Ov, Oa, Ou, Oud, ix, iy, size;
 } layout;
 
-/* Where each block lives in the work vector of the matrix engine:
-   M^-1 K and M^-1 C (A, B), the input terms (G, H) and the output rows,
-   after the three sizes n, m, o at its start. */
+/* Where each block lives in the work vector (after the three sizes n, m,
+   o): A = -M^-1 K, B = -M^-1 C, G = M^-1 Bk, H = M^-1 Bc, the output
+   rows and the input positions. */
 static layout make_layout(int n, int m, int o)
 {
   layout L;
@@ -74,8 +74,8 @@ static void matrix_rhs(const double *x, const double *u, const double *ud, const
   accel(&L, w, x, u, ud, dxdt + L.n);
 }
 
-/* The exact Jacobian of the first-order form [qdot; A q + B qdot + G ud +
-   H udd] and its time derivative through the inputs' rates. */
+/* The exact Jacobian of the first-order form [qdot; A q + B qdot + G u +
+   H ud], and df/dt through the inputs' rates (G ud + H udd). */
 static void matrix_jacobian(const double *x, const double *u, const double *ud, const double *udd,
                             const double *w, double *dfdx, double *dfdt)
 {
