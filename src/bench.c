@@ -102,6 +102,10 @@ double hd_bench_handwritten_rhs_ns(long calls)
   return 1e9 * dt / (double)calls;
 }
 
+/* The timing loops of the three right-hand sides are written out, one per
+   signature, on purpose: an adapter shared by them would put another call
+   into what is timed, and the generated code would be compared with the
+   hand-written one through different call paths. */
 double hd_bench_handwritten_best_rhs_ns(long calls)
 {
   hd_appendix_b_params p;

@@ -215,14 +215,7 @@ end
 
 function M.run(ctx, spec, api)
   if type(spec) ~= "table" then die("optimize{...} takes a table") end
-  for k in pairs(spec) do
-    if not FIELDS[k] then
-      local names = {}
-      for a in pairs(FIELDS) do names[#names + 1] = a end
-      table.sort(names)
-      die("optimize{}: unknown field '%s' (fields: %s)", tostring(k), table.concat(names, ", "))
-    end
-  end
+  status.check_fields(spec, FIELDS, "optimize{}")
   if ctx.shard then
     -- fatal: a shard must not take this for another shard's placeholder rows
     error({ status = status.INPUT, fatal = true, message = "optimize{}: an optimisation does not run in shards (each point " ..

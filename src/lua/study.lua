@@ -343,14 +343,7 @@ end
 
 function M.run_cases(ctx, spec)
   if type(spec) ~= "table" then die("cases{...} takes a table") end
-  for k in pairs(spec) do
-    if not CASE_FIELDS[k] then
-      local names = {}
-      for name in pairs(CASE_FIELDS) do names[#names + 1] = name end
-      table.sort(names)
-      die("cases{}: unknown field '%s' (the fields: %s)", tostring(k), table.concat(names, ", "))
-    end
-  end
+  status.check_fields(spec, CASE_FIELDS, "cases{}")
   -- the figures so far are drawn while these cases run
   if ctx.start_figures then ctx.start_figures() end
   local list, vary_names = expand(spec)
