@@ -7,6 +7,7 @@
 
 #include "grow.h"
 #include "humpdyn/envelope.h"
+#include "maxsearch.h"
 
 typedef struct best {
   double g; /* z(t) + sqrt(R^2 - (t - s)^2) */
@@ -35,6 +36,18 @@ static double g_at(const hd_piece *p, double R, double s, double t)
   return z + disc(R, t, s);
 }
 
+/* g of one piece and disc centre for hd_max_sampled */
+typedef struct env_point {
+  const hd_piece *p;
+  double R, s;
+} env_point;
+
+static double env_g(double t, const void *ctx)
+{
+  const env_point *e = ctx;
+  return g_at(e->p, e->R, e->s, t);
+}
+
 /* The maximum of g over [a, b] for a piece: closed form where g is
    concave (lines, upper arcs), else samples refined by golden section. */
 static void piece_max(const hd_piece *p, double R, double s, double a, double b, best *out)
@@ -57,37 +70,11 @@ static void piece_max(const hd_piece *p, double R, double s, double a, double b,
       consider(out, g_at(p, R, s, t), t);
     return;
   }
-  enum { N = 64 };
-  double h = (b - a) / N, tb = a, gb = -HUGE_VAL;
-  for (int k = 0; k <= N; k++) {
-    double t = a + h * k, g = g_at(p, R, s, t);
-    if (g > gb) {
-      gb = g;
-      tb = t;
-    }
-  }
-  double lo = fmax(a, tb - h), hi = fmin(b, tb + h);
-  const double phi = 0.6180339887498949;
-  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-  double g1 = g_at(p, R, s, x1), g2 = g_at(p, R, s, x2);
-  for (int it = 0; it < 80 && hi - lo > 1e-14 * (1.0 + fabs(lo)); it++) {
-    if (g1 > g2) {
-      hi = x2;
-      x2 = x1;
-      g2 = g1;
-      x1 = hi - phi * (hi - lo);
-      g1 = g_at(p, R, s, x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      g1 = g2;
-      x2 = lo + phi * (hi - lo);
-      g2 = g_at(p, R, s, x2);
-    }
-  }
-  consider(out, gb, tb);
-  consider(out, g1, x1);
-  consider(out, g2, x2);
+  env_point ctx = {p, R, s};
+  double g[3], t[3];
+  hd_max_sampled(env_g, &ctx, a, b, g, t);
+  for (int k = 0; k < 3; k++)
+    consider(out, g[k], t[k]);
 }
 
 double hd_dilation_at(const hd_profile *surf, double R, double s, double *slope, double *contact)

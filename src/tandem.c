@@ -9,6 +9,7 @@
 
 #include "grow.h"
 #include "humpdyn/tandem.h"
+#include "maxsearch.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -234,6 +235,19 @@ static void side_max(const hd_piece *p, const hd_cam *cam, double X, double a, d
   sampled_max(p, cam, X, a, b, out);
 }
 
+/* g of one piece and cam position for hd_max_sampled */
+typedef struct cam_point {
+  const hd_piece *p;
+  const hd_cam *cam;
+  double X;
+} cam_point;
+
+static double cam_g(double t, const void *ctx)
+{
+  const cam_point *c = ctx;
+  return g_at(c->p, c->cam, c->X, t);
+}
+
 /* The maximum of g over [a, b] by 64 samples refined by golden section. */
 static void sampled_max(const hd_piece *p, const hd_cam *cam, double X, double a, double b, best *out)
 {
@@ -241,37 +255,11 @@ static void sampled_max(const hd_piece *p, const hd_cam *cam, double X, double a
   consider(out, g_at(p, cam, X, b), b);
   if (!(b > a))
     return;
-  enum { N = 64 };
-  double h = (b - a) / N, tb = a, gb = -HUGE_VAL;
-  for (int k = 0; k <= N; k++) {
-    double t = a + h * k, g = g_at(p, cam, X, t);
-    if (g > gb) {
-      gb = g;
-      tb = t;
-    }
-  }
-  double lo = fmax(a, tb - h), hi = fmin(b, tb + h);
-  const double phi = 0.6180339887498949;
-  double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
-  double g1 = g_at(p, cam, X, x1), g2 = g_at(p, cam, X, x2);
-  for (int it = 0; it < 80 && hi - lo > 1e-14 * (1.0 + fabs(lo)); it++) {
-    if (g1 > g2) {
-      hi = x2;
-      x2 = x1;
-      g2 = g1;
-      x1 = hi - phi * (hi - lo);
-      g1 = g_at(p, cam, X, x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      g1 = g2;
-      x2 = lo + phi * (hi - lo);
-      g2 = g_at(p, cam, X, x2);
-    }
-  }
-  consider(out, gb, tb);
-  consider(out, g1, x1);
-  consider(out, g2, x2);
+  cam_point ctx = {p, cam, X};
+  double g[3], t[3];
+  hd_max_sampled(cam_g, &ctx, a, b, g, t);
+  for (int k = 0; k < 3; k++)
+    consider(out, g[k], t[k]);
 }
 
 /* The cam's bottom X splits [a, b] into the two sides of side_max; X
