@@ -77,8 +77,9 @@ local function shown(e, v)
   return string.format("(%s = %g)", e:tostring(), v)
 end
 
--- Cholesky test of positive definiteness of a numeric symmetric matrix.
-local function is_positive_definite(A)
+-- The Cholesky factor L (lower, A = L L') of a numeric symmetric matrix,
+-- or nil when A is not positive definite.
+local function cholesky(A)
   local n = #A
   local L = {}
   for i = 1, n do
@@ -87,15 +88,19 @@ local function is_positive_definite(A)
       local s = A[i][j]
       for k = 1, j - 1 do s = s - L[i][k] * L[j][k] end
       if i == j then
-        if s <= 0 then return false end
+        if not (s > 0) then return nil end
         L[i][i] = math.sqrt(s)
       else
         L[i][j] = s / L[j][j]
       end
     end
   end
-  return true
+  return L
 end
+M.cholesky = cholesky
+
+-- Positive definiteness of a numeric symmetric matrix, by Cholesky.
+local function is_positive_definite(A) return cholesky(A) ~= nil end
 M.is_positive_definite = is_positive_definite
 
 ------------------------------------------------------------------------

@@ -68,14 +68,7 @@ end
 
 local function check_fields(t, allowed, what)
   if type(t) ~= "table" then die("%s takes a table of fields", what) end
-  for k in pairs(t) do
-    if not allowed[k] then
-      local names = {}
-      for a in pairs(allowed) do names[#names + 1] = a end
-      table.sort(names)
-      die("%s: unknown field '%s' (fields: %s)", what, tostring(k), table.concat(names, ", "))
-    end
-  end
+  status.check_fields(t, allowed, what)
 end
 
 local function set(...)

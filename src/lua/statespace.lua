@@ -22,20 +22,8 @@ local M = {}
 -- Solve S X = R for X, S symmetric positive definite (Cholesky), R n x k.
 local function spd_solve(S, R)
   local n = #S
-  local L = {}
-  for i = 1, n do
-    L[i] = {}
-    for j = 1, i do
-      local s = S[i][j]
-      for k = 1, j - 1 do s = s - L[i][k] * L[j][k] end
-      if i == j then
-        if not (s > 0) then error("the mass matrix is not positive definite", 0) end
-        L[i][i] = math.sqrt(s)
-      else
-        L[i][j] = s / L[j][j]
-      end
-    end
-  end
+  local L = derive.cholesky(S)
+  if not L then error("the mass matrix is not positive definite", 0) end
   local k = R[1] and #R[1] or 0
   local X = {}
   for i = 1, n do X[i] = {} end
