@@ -31,6 +31,9 @@ typedef struct sim_channels {
   double *g;      /* n_model scratch: da/dx of a channel's input */
 } sim_channels;
 
+/* The most bisections locating one switch (events.c). */
+#define SIM_BISECTIONS 100
+
 /* One case being integrated. */
 typedef struct sim_ctx {
   const hd_case *c;
@@ -46,6 +49,9 @@ typedef struct sim_ctx {
   const hd_piece **piece;   /* per input, the current segment's piece (NULL: z = 0) */
   int *live, n_live;        /* the segment's inputs evaluated at every call */
   int *copy, n_copy;        /* pairs (j, i): input j repeats input i (same piece, same place) */
+  int *deriv;               /* per input: it reads its height profile's derivative (an effective slope) */
+  const hd_piece **run_last; /* per input: the last piece of the soft run its piece starts, or NULL */
+  const hd_piece **hint;    /* per input: the piece of that run it read last (wheels.c's run_piece) */
   int global;               /* evaluate inputs by position (no segments) */
   double *u, *ud, *udd;
   long n_rhs, n_jac, n_accel;
@@ -54,6 +60,8 @@ typedef struct sim_ctx {
   int *active;              /* which are real kinks at this case's parameters */
   double *g0, *g1, *gm;     /* at the step start, end, and a bisection point */
   double *yi;               /* scratch state for the bisection */
+  double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
+                               (SIM_BISECTIONS and SIM_BISECTIONS n_event) */
   int events_started;
   /* the channels weighed on the samples afterwards (sim_weigh_samples):
      the breakpoints noted so far (in ws->brk), the outputs' scratch, and

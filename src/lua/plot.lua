@@ -37,21 +37,13 @@ local M = {}
 local die = status.die
 local quote = esc.gnuplot
 
+-- A data block: its header, then each row's fields (nil and NaN as NaN,
+-- numbers %.10g, texts with white space, control characters and # as _),
+-- made in C (hd.host.rows).
 local function data_text(header, rows)
   local h = {}
-  for i, c in ipairs(header) do h[i] = tostring(c):gsub("[%c%s]", "_") end
-  local out = { "# " .. table.concat(h, " ") }
-  for _, r in ipairs(rows) do
-    local f = {}
-    for i = 1, #header do
-      local v = r[i]
-      if v == nil or (type(v) == "number" and v ~= v) then f[i] = "NaN"
-      elseif type(v) == "number" then f[i] = string.format("%.10g", v)
-      else f[i] = tostring(v):gsub("[%c%s#]", "_") end
-    end
-    out[#out + 1] = table.concat(f, " ")
-  end
-  return table.concat(out, "\n") .. "\n"
+  for i, c in ipairs(header) do h[i] = (tostring(c):gsub("[%c%s]", "_")) end
+  return "# " .. table.concat(h, " ") .. "\n" .. require("hd.host").rows(rows, #header, "dat")
 end
 
 -- The words `set key` may get from a figure: positions and switches, and

@@ -123,6 +123,9 @@ local function value_of(field, c, default)
   return field
 end
 
+-- The built roads a study keeps across its cases{} blocks (run_cases).
+local ROADS_KEPT = 2048
+
 -- A key for a road description and input (roads are built once per key):
 -- a digest of its pieces (numbers by their bits, in C), so a case costs
 -- no formatting.
@@ -322,21 +325,19 @@ end
 
 function M.run_cases(ctx, spec)
   if type(spec) ~= "table" then die("cases{...} takes a table") end
-  for k in pairs(spec) do
-    if not CASE_FIELDS[k] then
-      local names = {}
-      for name in pairs(CASE_FIELDS) do names[#names + 1] = name end
-      table.sort(names)
-      die("cases{}: unknown field '%s' (the fields: %s)", tostring(k), table.concat(names, ", "))
-    end
-  end
+  status.check_fields(spec, CASE_FIELDS, "cases{}")
   -- the figures so far are drawn while these cases run
   if ctx.start_figures then ctx.start_figures() end
   local list, vary_names = expand(spec)
   local colentry = {} -- metric column -> catalogue entry
   local models_by = {}
   local groups, order = {}, {}
-  local roads, road_pieces = {}, {}
+  -- built roads are kept for the study's later cases{} blocks too (the
+  -- corrected figures share roads: an enveloping tyre's road takes tens of
+  -- ms to build, on the thread that feeds the workers); at most
+  -- ROADS_KEPT of them, then the cache starts afresh
+  if not ctx.roads or ctx.roads.n > ROADS_KEPT then ctx.roads = { n = 0, by = {}, pieces = {} } end
+  local roads, road_pieces = ctx.roads.by, ctx.roads.pieces
   local params_by = {}
   ctx.noted = ctx.noted or {}
   local rows = {}
@@ -398,6 +399,7 @@ function M.run_cases(ctx, spec)
       end
       roads[key] = croad
       road_pieces[croad] = croad:count()
+      ctx.roads.n = ctx.roads.n + 1
       -- once per kind of note in the whole study, not once per gap
       local notes = { road.note(desc, input) or false, road.radius_note(desc, input, R, "cases{} tire_radius") or false }
       for _, n in ipairs(notes) do
