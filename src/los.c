@@ -143,6 +143,8 @@ static int l_dir(lua_State *L)
   return 1;
 }
 
+/* dir:write(name, text): replace name beneath the handle (an O_EXCL
+   temporary renamed over it); an error naming the path. */
 static int d_write(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -158,6 +160,8 @@ static int d_write(lua_State *L)
   return 0;
 }
 
+/* dir:append(name, text): one O_APPEND write to a regular file beneath
+   the handle; an error naming the path. */
 static int d_append(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -173,6 +177,8 @@ static int d_append(lua_State *L)
   return 0;
 }
 
+/* dir:read(name [, max]): a regular file's text, or fail and a message
+   naming the path (and the link or kind that refused it). */
 static int d_read(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -192,6 +198,8 @@ static int d_read(lua_State *L)
   return 1;
 }
 
+/* dir:open(name [, create [, mode]]): a handle on a directory beneath
+   this one, reached without links. */
 static int d_open(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -208,6 +216,8 @@ static int d_open(lua_State *L)
   return 1;
 }
 
+/* dir:stat(name): kind, owner, mode and size of name (a link is
+   reported, not followed); nothing when it is absent. */
 static int d_stat(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -272,6 +282,8 @@ int hd_los_dirfd(lua_State *L, int idx)
   return check_dir(L, idx)->fd;
 }
 
+/* dir:rename(from, to): beneath the handle, replacing to (absent or a
+   regular file; neither reached through a link). */
 static int d_rename(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -287,6 +299,7 @@ static int d_rename(lua_State *L)
   return 1;
 }
 
+/* dir:remove(name [, is_dir]): a file, or an empty directory. */
 static int d_remove(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -302,6 +315,8 @@ static int d_remove(lua_State *L)
   return 1;
 }
 
+/* dir:mktemp(prefix): a private directory (0700, a fresh name) beneath
+   the handle; its name. */
 static int d_mktemp(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -317,6 +332,8 @@ static int d_mktemp(lua_State *L)
   return 1;
 }
 
+/* dir:rmtemp(name): a private directory made by mktemp and the regular
+   files in it (anything else there makes it fail). */
 static int d_rmtemp(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);
@@ -375,6 +392,7 @@ static int push_names(lua_State *L, DIR *d, const char *what)
   return 1;
 }
 
+/* dir:list(): the names in the directory, sorted. */
 static int d_list(lua_State *L)
 {
   dir_handle *d = check_dir(L, 1);

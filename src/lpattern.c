@@ -206,6 +206,8 @@ static const char *lazy(matcher *m, const char *s, const char *p, const char *ep
   }
 }
 
+/* '(' or '()': open capture `what` (unfinished, or a position) at s and
+   match the rest; undone if the rest fails. */
 static const char *open_capture(matcher *m, const char *s, const char *p, ptrdiff_t what)
 {
   if (m->level >= MAX_CAPTURES)
@@ -219,6 +221,8 @@ static const char *open_capture(matcher *m, const char *s, const char *p, ptrdif
   return r;
 }
 
+/* ')': close the innermost unfinished capture at s and match the rest;
+   reopened if the rest fails. */
 static const char *close_capture(matcher *m, const char *s, const char *p)
 {
   int l = m->level - 1;
@@ -242,6 +246,8 @@ static int capture_index(matcher *m, int d)
   return l;
 }
 
+/* %1-%9: the text of capture d again at s, its length charged to the
+   budget; NULL where it does not follow. */
 static const char *backref(matcher *m, const char *s, int d)
 {
   int l = capture_index(m, d);
@@ -418,6 +424,9 @@ static const char *plain_find(matcher *m, const char *s, size_t ls, const char *
   return NULL;
 }
 
+/* string.find (find = 1: positions, plain search for plain patterns or
+   when asked) and string.match (the captures), Lua's semantics, every
+   step charged to the script's budget. */
 static int find_or_match(lua_State *L, int find)
 {
   size_t ls, lp;
@@ -475,6 +484,8 @@ typedef struct gmatch_state {
   matcher m;
 } gmatch_state;
 
+/* The iterator of gmatch: the next match after the last one (an empty
+   match where the last ended is skipped), its steps charged. */
 static int gmatch_next(lua_State *L)
 {
   gmatch_state *g = lua_touserdata(L, lua_upvalueindex(3));
@@ -493,6 +504,8 @@ static int gmatch_next(lua_State *L)
   return 0;
 }
 
+/* string.gmatch(s, p [, init]): the iterator, the strings kept alive as
+   its upvalues. */
 static int p_gmatch(lua_State *L)
 {
   size_t ls, lp;
@@ -565,6 +578,8 @@ static int add_value(matcher *m, luaL_Buffer *b, const char *s, const char *e, i
   return 1;
 }
 
+/* string.gsub(s, p, repl [, n]): Lua's semantics (a string with %0-%9,
+   a table or a function as repl), matching steps charged to the budget. */
 static int p_gsub(lua_State *L)
 {
   size_t srcl, lp;

@@ -95,6 +95,8 @@ static void h_value(lua_State *L, hash128 *h, int idx, int depth)
   }
 }
 
+/* record.digest(...): the 128-bit digest of the arguments, typed and
+   length-prefixed, as 32 hex digits. */
 static int l_digest(lua_State *L)
 {
   hash128 h;
@@ -145,6 +147,8 @@ static int sbuf_gc(lua_State *L)
   return 0;
 }
 
+/* A growable output buffer owned by a userdata (freed by its __gc if an
+   error unwinds the encoder). */
 static sbuf *sbuf_new(lua_State *L)
 {
   sbuf *b = lua_newuserdatauv(L, sizeof *b, 0);
@@ -157,6 +161,8 @@ static sbuf *sbuf_new(lua_State *L)
   return b;
 }
 
+/* Append n bytes to the buffer, doubling its room as needed (a Lua error
+   when out of memory). */
 static void sb_add(lua_State *L, sbuf *b, const char *s, size_t n)
 {
   if (b->n + n + 1 > b->cap) {
@@ -176,6 +182,9 @@ static void sb_add(lua_State *L, sbuf *b, const char *s, size_t n)
 static void sb_str(lua_State *L, sbuf *b, const char *s) { sb_add(L, b, s, strlen(s)); }
 static void sb_chr(lua_State *L, sbuf *b, char c) { sb_add(L, b, &c, 1); }
 
+/* A number as the decoder reads it back bit for bit: integers as such,
+   floats by %.17g with a ".0" where they would look integral, NaN and
+   the infinities as 0/0, 1/0, -1/0. */
 static void enc_number(lua_State *L, sbuf *b, int idx)
 {
   char buf[64];
@@ -198,6 +207,8 @@ static void enc_number(lua_State *L, sbuf *b, int idx)
   sb_str(L, b, buf);
 }
 
+/* A string in double quotes, control, non-ASCII, quote and backslash
+   bytes as \ddd escapes (runs of plain bytes copied at once). */
 static void enc_string(lua_State *L, sbuf *b, const char *s, size_t n)
 {
   sb_chr(L, b, '"');
@@ -218,6 +229,8 @@ static void enc_string(lua_State *L, sbuf *b, const char *s, size_t n)
   sb_chr(L, b, '"');
 }
 
+/* A table key that may be written bare: a Lua name that is not a
+   reserved word. */
 static int is_ident(const char *s, size_t n)
 {
   if (n == 0 || !((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_'))
@@ -245,6 +258,8 @@ static int cmp_int(const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
+/* One value of the data grammar (number, string, boolean, table); any
+   other type is an error. */
 static void enc_value(lua_State *L, sbuf *b, int idx, int depth);
 
 /* A table: the array part in order, then the string keys sorted, then
@@ -393,8 +408,12 @@ static void skip_space(dec *d)
     d->p++;
 }
 
+/* One value: a table, a string, true, false or a number; 0 with d->err
+   on anything else (no names, no calls: data only). */
 static int dec_value(dec *d, int depth);
 
+/* A quoted string with \ddd escapes (0-255), pushed; 0 with d->err on a
+   bad escape or a missing closing quote. */
 static int dec_string(dec *d)
 {
   const char *p = d->p + 1; /* after the quote */
@@ -437,6 +456,8 @@ static int dec_string(dec *d)
   return 1;
 }
 
+/* A number, pushed: 0/0, 1/0, -1/0, else the longest run of number
+   characters read by Lua's own conversion (an integer stays an integer). */
 static int dec_number(dec *d)
 {
   const char *p = d->p;
@@ -509,6 +530,9 @@ static int dec_key(dec *d)
   return 1;
 }
 
+/* A table literal: positional values in order and KEY = value pairs (a
+   name, ["string"] or [integer]: dec_key), commas between; depth bounded;
+   pushed, or 0 with d->err. */
 static int dec_table(dec *d, int depth)
 {
   lua_State *L = d->L;
@@ -633,6 +657,7 @@ static int decode(lua_State *L, const char *s, size_t n, const char **err)
   return 1;
 }
 
+/* record.decode(text): the value, or fail and the decoder's message. */
 static int l_decode(lua_State *L)
 {
   size_t n;
