@@ -94,6 +94,8 @@ void hd_guard_push_error(lua_State *L, int status, const char *message, int sign
   lua_pop(L, 1);
 }
 
+/* Is the value at idx a host error object (one hd.status made, recorded
+   in the weak set), so that its fields can be trusted? */
 static int is_host_error(lua_State *L, int idx)
 {
   idx = lua_absindex(L, idx);

@@ -129,6 +129,8 @@ static int l_embedded(lua_State *L)
   return 2;
 }
 
+/* host.embedded_names([prefix]): the embedded files' names that start
+   with prefix, in the embedding's order. */
 static int l_embedded_names(lua_State *L)
 {
   const char *prefix = luaL_optstring(L, 1, "");
@@ -150,6 +152,7 @@ static int l_gen_dir(lua_State *L)
   return 1;
 }
 
+/* host.hash(text): FNV-1a 64 of text as 16 hex digits (a cache key). */
 static int l_hash(lua_State *L)
 {
   size_t len, i;
@@ -202,6 +205,8 @@ static int dat_special(char c)
   return isspace((unsigned char)c) || iscntrl((unsigned char)c) || c == '#';
 }
 
+/* The value on top of the stack as one field of a row, by the rules
+   above (CSV or gnuplot data), popped. */
 static void row_field(lua_State *L, luaL_Buffer *b, int dat)
 {
   char num[64];
@@ -296,6 +301,8 @@ static const luaL_Reg host_funcs[] = {
   {NULL, NULL},
 };
 
+/* The hd.host module, with the model ABI, the build id and the version
+   the cache and the journal keys use. */
 static int luaopen_hd_host(lua_State *L)
 {
   luaL_newlib(L, host_funcs);

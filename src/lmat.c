@@ -44,6 +44,8 @@ static long size_field(lua_State *L, int idx, const char *k)
   return ok && n >= 0 ? (long)n : -1;
 }
 
+/* A double matrix {rows =, cols =, data = {row-major...}} (a missing or
+   non-number entry NaN); NULL with b->err naming the variable. */
 static matvar_t *matrix(build *b, int idx, const char *name)
 {
   lua_State *L = b->L;
@@ -70,6 +72,8 @@ static matvar_t *matrix(build *b, int idx, const char *name)
   return v;
 }
 
+/* An n x 1 cell array {n =, data = {...}} of values (nil an empty
+   string); NULL with b->err. */
 static matvar_t *cell(build *b, int idx, const char *name)
 {
   lua_State *L = b->L;
@@ -102,6 +106,8 @@ static matvar_t *cell(build *b, int idx, const char *name)
   return c;
 }
 
+/* A 1 x 1 struct {fields = {{name, value}, ...}}, fields in order; NULL
+   with b->err. */
 static matvar_t *structure(build *b, int idx, const char *name)
 {
   lua_State *L = b->L;

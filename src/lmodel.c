@@ -58,6 +58,7 @@ const hd_model_type *hd_lsim_model(lua_State *L, int idx)
   return m->t;
 }
 
+/* A model handle collected: its matrix model freed, its library closed. */
 static int model_gc(lua_State *L)
 {
   lmodel *m = luaL_checkudata(L, 1, HD_MODEL_MT);
@@ -93,6 +94,9 @@ static void set_string(lua_State *L, const char *field, const char *s)
   lua_setfield(L, -2, field);
 }
 
+/* model:info(): the model's descriptor as a table (name, title, source,
+   hash, sizes, the names of its coordinates, inputs, parameters and
+   outputs, output units, check messages). */
 static int model_info(lua_State *L)
 {
   const hd_model_type *t = hd_lsim_model(L, 1);
@@ -132,6 +136,8 @@ static int l_builtin(lua_State *L)
   return 1;
 }
 
+/* sim.builtin_models(): the models compiled into the binary, with their
+   hashes. */
 static int l_builtin_models(lua_State *L)
 {
   int i = 0;
@@ -280,6 +286,8 @@ static int field_int(lua_State *L, int idx, const char *k)
   return v;
 }
 
+/* sim.matrix_model{n =, m =, o =, M =, C =, K =, Bk =, Bc =, ...}: a
+   model run by the matrix engine (the reference for generated code). */
 static int l_matrix_model(lua_State *L)
 {
   hd_matrix_spec sp;

@@ -258,8 +258,6 @@ static int cmp_int(const void *a, const void *b)
   return x < y ? -1 : x > y;
 }
 
-/* One value of the data grammar (number, string, boolean, table); any
-   other type is an error. */
 static void enc_value(lua_State *L, sbuf *b, int idx, int depth);
 
 /* A table: the array part in order, then the string keys sorted, then
@@ -343,6 +341,8 @@ static void enc_table(lua_State *L, sbuf *b, int idx, int depth)
   lua_pop(L, 2);
 }
 
+/* One value of the data grammar (number, string, boolean, table); any
+   other type is an error. */
 static void enc_value(lua_State *L, sbuf *b, int idx, int depth)
 {
   switch (lua_type(L, idx)) {
@@ -408,8 +408,6 @@ static void skip_space(dec *d)
     d->p++;
 }
 
-/* One value: a table, a string, true, false or a number; 0 with d->err
-   on anything else (no names, no calls: data only). */
 static int dec_value(dec *d, int depth);
 
 /* A quoted string with \ddd escapes (0-255), pushed; 0 with d->err on a
@@ -608,6 +606,8 @@ static int dec_table(dec *d, int depth)
   return 0;
 }
 
+/* One value: a table, a string, true, false or a number; 0 with d->err
+   on anything else (no names, no calls: data only). */
 static int dec_value(dec *d, int depth)
 {
   skip_space(d);

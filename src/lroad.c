@@ -128,6 +128,8 @@ static void profile_from_list(lua_State *L, int idx, hd_profile *pr)
   }
 }
 
+/* A profile's pieces as the list {s0, s1, kind, c1, c2, c3, c4} that
+   sim.road's pieces = takes back. */
 static void push_pieces(lua_State *L, const hd_profile *pr)
 {
   lua_createtable(L, (int)pr->n, 0);
@@ -236,6 +238,8 @@ static void tandem_track(lua_State *L, int idx, hd_profile *pr, hd_profile *sl, 
   lua_pop(L, 1);
 }
 
+/* A footprint TRACK: the surface averaged over the contact length L into
+   pr (hd_footprint_build), its fit error in *err; refusals name L. */
 static void footprint_track(lua_State *L, int idx, hd_profile *pr, double *err)
 {
   double len = field_number(L, idx, "footprint", "L");
@@ -321,6 +325,9 @@ static void read_inputs(lua_State *L, int idx, hd_road *r, double *err)
   }
 }
 
+/* sim.road{right =, left = [, inputs =]}: the two tracks (and any
+   per-input profiles) built in C from their descriptions, with their
+   slope profiles, aligned; a track given twice is built once. */
 static int l_road(lua_State *L)
 {
   static const char *const sides[2] = {"right", "left"};
@@ -400,6 +407,7 @@ static int road_pieces(lua_State *L)
   return 1;
 }
 
+/* road:eval(track, s): the track's height and its first two derivatives. */
 static int road_eval(lua_State *L)
 {
   hd_road *r = hd_lsim_road(L, 1);
@@ -461,6 +469,8 @@ static int road_input_pieces(lua_State *L)
   return 1;
 }
 
+/* sim.dilation_at(pieces, R, s): the exact rigid-tyre envelope at one
+   point (a test oracle). */
 static int l_dilation_at(lua_State *L)
 {
   double slope, contact;
@@ -475,6 +485,8 @@ static int l_dilation_at(lua_State *L)
   return 3;
 }
 
+/* sim.tandem_at(pieces, cam, s): the exact tandem at one point: height,
+   its derivative, slope and its derivative (a test oracle). */
 static int l_tandem_at(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -491,6 +503,8 @@ static int l_tandem_at(lua_State *L)
   return 4;
 }
 
+/* sim.cam_height(pieces, cam, X): one cam's height at X, its slope and
+   its contact point. */
 static int l_cam_height(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -508,6 +522,8 @@ static int l_cam_height(lua_State *L)
   return 3;
 }
 
+/* sim.footprint_at(pieces, L, s): the footprint filter's height at s and
+   its derivative. */
 static int l_footprint_at(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -531,6 +547,8 @@ static int l_cam_check(lua_State *L)
   return 1;
 }
 
+/* sim.surface_height(pieces): the largest |z|, each piece sampled at 65
+   points (how high a surface a tyre meets). */
 static int l_surface_height(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -549,6 +567,8 @@ static int l_surface_height(lua_State *L)
   return 1;
 }
 
+/* sim.tir(text, name): a TNO / MF-Tyre property file's keys in SI with
+   their lines; a bad file raises "name:line: message". */
 static int l_tir(lua_State *L)
 {
   size_t len;

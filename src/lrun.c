@@ -178,6 +178,8 @@ static void join(run_ctx *ctx)
   }
 }
 
+/* A run collected: wait for it if it is in flight, give its workspaces
+   back and free every case's arrays. */
 static int run_gc(lua_State *L)
 {
   run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
@@ -318,6 +320,8 @@ static void read_channel(lua_State *L, int e, run_ctx *ctx, run_case *rc, int k,
   rc->spine2004[k] = opt_bool(L, e, "spine2004");
 }
 
+/* Case i's weighted channels (output, filter, coefficients of the state
+   accelerations, the 2004 lumbar flag) from its channels = list. */
 static void read_channels(lua_State *L, int t, run_ctx *ctx, run_case *rc, size_t i)
 {
   if (lua_getfield(L, t, "channels") == LUA_TTABLE) {
@@ -348,6 +352,8 @@ static int seat_channel(lua_State *L, int e, const char *k, const run_case *rc, 
   return c;
 }
 
+/* Case i's seats: the x, y and z channels (and the floor's) of each, by
+   the channel numbers of its seats = list. */
 static void read_seats(lua_State *L, int t, run_case *rc, size_t i)
 {
   if (lua_getfield(L, t, "seats") == LUA_TTABLE) {
@@ -461,6 +467,8 @@ static void push_contacts(lua_State *L, const run_ctx *ctx, const run_case *rc)
   lua_setfield(L, -2, "contact");
 }
 
+/* A case's time series (t, inputs, outputs, and states, channels where
+   kept) as tables of columns. */
 static void push_series(lua_State *L, const run_ctx *ctx, const run_case *rc)
 {
   const hd_result *r = &rc->res.sim;
@@ -485,6 +493,8 @@ static void push_series(lua_State *L, const run_ctx *ctx, const run_case *rc)
   lua_setfield(L, -2, "series");
 }
 
+/* One case's result as sim.run returns it: status, message, counters,
+   metrics per output, contacts, seats and series. */
 static void push_result(lua_State *L, const run_ctx *ctx, const run_case *rc)
 {
   const hd_case_result *res = &rc->res;

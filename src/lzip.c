@@ -10,6 +10,8 @@
 
 #include "humpdyn/zip.h"
 
+/* zip.write(path, entries): the entries (name, data, mode) as a ZIP of
+   stored members, written through the safe file layer. */
 static int l_write(lua_State *L)
 {
   const char *path = luaL_checkstring(L, 1);

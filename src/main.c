@@ -76,6 +76,9 @@ static int msghandler(lua_State *L)
   return 1;
 }
 
+/* Everything under one protected call: the libraries, --gen-dir, the
+   embedded modules, then hd.cli's main with the arguments; its status
+   is left for main() to turn into the exit status. */
 static int pmain(lua_State *L)
 {
   int argc = (int)lua_tointeger(L, 1);

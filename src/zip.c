@@ -40,6 +40,8 @@ typedef struct buf {
   int oom;
 } buf;
 
+/* Append len bytes to the archive's buffer; on out of memory it stops
+   growing and remembers (oom) for the writer to report. */
 static void put(buf *o, const void *p, size_t len)
 {
   if (o->oom)
