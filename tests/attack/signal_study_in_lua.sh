@@ -5,6 +5,9 @@
 printf 'note("looping")\nlocal x = 0\nwhile true do x = x + 1 end\n' > "$W/study/s.lua"
 before
 for flags in "" "--unsafe"; do
+  # a fresh stderr first: the wait below must not see the last round's
+  # "looping" and signal a process that has not started yet
+  : > "$W/.harness/stderr"
   (cd "$W" && exec "$H" run study/s.lua --out out $flags) > "$W/.harness/stdout" 2> "$W/.harness/stderr" & pid=$!
   # until the script runs (the signal is then the study's to handle)
   i=0; while ! grep -q looping "$W/.harness/stderr" && [ $i -lt 600 ]; do sleep 0.05; i=$((i + 1)); done

@@ -13,7 +13,13 @@ trap 'rm -rf "$T"' EXIT
 fg_signals() { exec "$PY" -c 'import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execvp(sys.argv[1], sys.argv[1:])' "$@"; }
 . tests/lib.sh
 # the records of a journal (its lines less the headers, "# humpdyn-journal ...")
-records() { grep -v '^#' "$1" 2>/dev/null | wc -l; }
+# whole records in a journal: its complete lines less its headers (a
+# SIGKILL in the middle of an append leaves a last line cut short, which
+# the resume reports as damaged and recomputes)
+records() {
+  [ -f "$1" ] || { echo 0; return; }
+  echo $(( $(wc -l < "$1") - $(grep -c '^#' "$1") ))
+}
 
 cat > "$T/long.lua" <<'EOF2'
 -- a small group first (its cases reach the journal), then a long one
