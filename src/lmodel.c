@@ -168,6 +168,15 @@ static void fd_path(char *path, size_t size, int fd)
   snprintf(path + n, size - n, "fd/%d", fd);
 }
 
+/* The hex digest the model cache records for a library's bytes. */
+static void digest_of(const char *data, size_t len, char out[33])
+{
+  hd_digest h;
+  hd_digest_init(&h);
+  hd_digest_add(&h, data, len);
+  hd_digest_hex(&h, out);
+}
+
 /* sim.load_shared(dir, name, digest) -> model | nil, message: a compiled
    model from the cache, checked before anything of it runs: the file is
    opened beneath the cache's directory handle without following a link,
@@ -203,11 +212,8 @@ static int l_load_shared(lua_State *L)
     lua_pushfstring(L, "%s: %s", name, hd_file_strerror(rc));
     return 2;
   }
-  hd_digest h;
   char got[33];
-  hd_digest_init(&h);
-  hd_digest_add(&h, data, len);
-  hd_digest_hex(&h, got);
+  digest_of(data, len, got);
   free(data);
   if (strcmp(got, want) != 0) {
     close(fd);
@@ -253,11 +259,8 @@ static int l_file_digest(lua_State *L)
     lua_pushfstring(L, "%s: %s", name, hd_file_strerror(rc));
     return 2;
   }
-  hd_digest h;
   char got[33];
-  hd_digest_init(&h);
-  hd_digest_add(&h, data, len);
-  hd_digest_hex(&h, got);
+  digest_of(data, len, got);
   free(data);
   lua_pushstring(L, got);
   return 1;
