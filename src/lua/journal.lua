@@ -79,6 +79,7 @@ local function valid(r)
   if r.status == sim.status.OK then
     if not list_of(r.metrics, numbers_of) then return false, "not a result (metrics)" end
     if r.channels ~= nil and not list_of(r.channels, numbers_of) then return false, "not a result (channels)" end
+    if r.seats ~= nil and not list_of(r.seats, numbers_of) then return false, "not a result (seats)" end
   end
   if r.contact ~= nil and not list_of(r.contact, function(c)
       return type(c) == "table" and type(c.name) == "string" and type(c.liftoffs) == "number" and type(c.airborne_s) == "number"
@@ -86,7 +87,7 @@ local function valid(r)
     return false, "not a result (contact)"
   end
   for k in pairs(r) do
-    if k ~= "status" and k ~= "message" and k ~= "cpu_s" and k ~= "metrics" and k ~= "channels" and k ~= "contact" then
+    if k ~= "status" and k ~= "message" and k ~= "cpu_s" and k ~= "metrics" and k ~= "channels" and k ~= "contact" and k ~= "seats" then
       return false, "not a result (field " .. tostring(k) .. ")"
     end
   end

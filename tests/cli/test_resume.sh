@@ -105,3 +105,22 @@ wait $pid
 rc=$?
 if [ "$rc" -eq 130 ] && [ ! -e "$T/sw.csv" ] && grep -q "interrupted" "$T/sw.log"; then ok "an interrupted sweep exits 130 and writes nothing"
 else nok "an interrupted sweep exits 130 and writes nothing (rc $rc)" "$T/sw.log"; fi
+
+# a study whose results carry every kind of row (weighted channels, contacts
+# and seats: the ride model with standards) resumes from its journal: none
+# of its records is refused as damaged and the CSV is byte-identical
+cat > "$T/seats.lua" <<'EOF2'
+local road = function(c) return circular { n = 2, height = 0.1, gap_ratio = 1, tire_radius = tyre(15) } end
+local a = cases { model = "full_car_ride", input = "tandem", tire_radius = tyre(15), window = "passage", units = "si",
+                  standards = true, vary = { { "speed", { 20, 40 } } }, road = road }
+csv("seats.csv", a)
+EOF2
+# the same cases, then a failure: the study stops with its journal kept
+sed 's/^csv.*/error("stopped after the cases")/' "$T/seats.lua" > "$T/seats_fail.lua"
+"$H" run "$T/seats.lua" --out "$T/sref" -j 1 > "$T/sref.log" 2>&1 || nok "seats: reference run" "$T/sref.log"
+"$H" run "$T/seats_fail.lua" --out "$T/sout" -j 1 > "$T/sfail.log" 2>&1
+"$H" run "$T/seats.lua" --out "$T/sout" -j 1 > "$T/sres.log" 2>&1
+if grep -q "resuming: 2 finished cases" "$T/sres.log" && ! grep -q "damaged" "$T/sres.log" &&
+   cmp -s "$T/sref/seats.csv" "$T/sout/seats.csv"; then
+  ok "a result with channels, contacts and seats resumes from the journal, byte-identical"
+else nok "a result with channels, contacts and seats resumes from the journal, byte-identical" "$T/sres.log"; fi
