@@ -483,8 +483,9 @@ end
 -- The switching functions of the non-linear laws, g = node - threshold:
 -- where one changes sign the right-hand side is not smooth, and the
 -- simulator locates the crossing and restarts there.  Each is { el, node,
--- kind (0 a kink, 1 a contact), name, flag (nil: always a kink; else the
--- bilinear ratio, a kink unless it is 1) }.
+-- kind (0 a bilinear law's kink, 1 a contact, 2 a one-sided law's kink: a
+-- stop's clearance, a contact damper's pull limit), name, flag (nil:
+-- always a kink; else the bilinear ratio, a kink unless it is 1) }.
 local function event_nodes(ctx)
   local out = {}
   local g = ctx.g
@@ -499,7 +500,7 @@ local function event_nodes(ctx)
       local c, thr = stop_switch(ctx, el, stop)
       local base = el.name .. (stop.side == "compression" and "/bump" or "/rebound")
       seen[base] = (seen[base] or 0) + 1
-      out[#out + 1] = { el = el, node = g:sum({ { 1, c }, { -1, thr } }), kind = 0,
+      out[#out + 1] = { el = el, node = g:sum({ { 1, c }, { -1, thr } }), kind = 2,
                         name = seen[base] > 1 and (base .. seen[base]) or base, stop = true }
     end
     if law.contact then
@@ -507,7 +508,7 @@ local function event_nodes(ctx)
       out[#out + 1] = { el = el, node = g:sum({ { 1, c }, { -1, thr } }), kind = 1, name = el.name }
     end
     if contact_partner(ctx, el) then
-      out[#out + 1] = { el = el, node = pair_total(ctx, el, base_force(ctx, el, law.base)), kind = 0,
+      out[#out + 1] = { el = el, node = pair_total(ctx, el, base_force(ctx, el, law.base)), kind = 2,
                         name = el.name .. "/pull" }
     end
   end

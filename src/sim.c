@@ -299,7 +299,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
           s->have_left = s->have_right = 0;
         }
       }
-      sim_event_stats(s, sp->r, t, tn, tn >= cap);
+      sim_event_stats(s, sp->r, t, tn);
       memcpy(s->g0, s->g1, (size_t)s->n_event * sizeof(double));
       if (tn >= cap)
         cap = HUGE_VAL;
@@ -354,7 +354,7 @@ static hd_status run_segment_evolve(sim_ctx *s, sampler *sp, gsl_odeiv2_driver *
     sim_second_derivative(s, t, y, fnew, anew);
     if (s->n_event > 0) {
       s->m->type->events(y, s->u, s->ud, s->m->w, s->g1);
-      sim_event_stats(s, sp->r, t0, t, 0);
+      sim_event_stats(s, sp->r, t0, t);
       memcpy(s->g0, s->g1, (size_t)s->n_event * sizeof(double));
     }
     sp->r->n_steps++;
@@ -423,8 +423,8 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    channels' da/dx (n_model); the model's Jacobian and a derivative when
    channels are appended; the Cash-Karp stages (6 n); the channels'
    projections (6 nc), the outputs, and a contact switch's two states and
-   derivatives (note_switch); the bisection's path (SIM_BISECTIONS (ne +
-   1))), ints for the
+   derivatives (note_switch); the paths of the bisection and of the
+   Illinois iterates (SIM_BISECTIONS (ne + 1) each)), ints for the
    channels' offsets, the active laws, the repeated inputs and the slope
    inputs, and the per-input pointers (the segment's piece, the end of its
    soft run, the piece read last; the track). */
@@ -433,7 +433,7 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
   size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
               (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne) +
-              (size_t)SIM_BISECTIONS * (size_t)(ne + 1);
+              (size_t)2 * SIM_BISECTIONS * (size_t)(ne + 1);
   size_t nint = (size_t)(2 * nc + ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
@@ -549,6 +549,8 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->gsw = s->ar + n;
   s->path_t = s->gsw + ne;
   s->path_g = s->path_t + SIM_BISECTIONS;
+  s->ill_t = s->path_g + (size_t)SIM_BISECTIONS * (size_t)ne;
+  s->ill_g = s->ill_t + SIM_BISECTIONS;
   s->cs.ch = c->channels;
   s->cs.n = nc;
   s->cs.states = c->solver.channel_states && nc > 0;

@@ -62,6 +62,7 @@ typedef struct sim_ctx {
   double *yi;               /* scratch state for the bisection */
   double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
                                (SIM_BISECTIONS and SIM_BISECTIONS n_event) */
+  double *ill_t, *ill_g;    /* the same for the Illinois iterates of contacts (events.c) */
   int events_started;
   /* the channels weighed on the samples afterwards (sim_weigh_samples):
      the breakpoints noted so far (in ws->brk), the outputs' scratch, and
@@ -159,7 +160,7 @@ void sim_sample_step(sampler *sp, double ta, double tb, const double *y0, const 
 double sim_find_event(sim_ctx *s, double ta, double tb, const double *y0, const double *f0, const double *a0,
                       const double *y1, const double *f1, const double *a1);
 void sim_segment_events(sim_ctx *s, hd_result *r, double t, const double *y);
-void sim_event_stats(sim_ctx *s, hd_result *r, double ta, double tb, int at_switch);
+void sim_event_stats(sim_ctx *s, hd_result *r, double ta, double tb);
 
 /* The right-hand side of the whole state at (t, y), inline for the
    steppers' stages. */

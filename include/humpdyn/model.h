@@ -84,7 +84,8 @@ typedef struct hd_model_type {
   /* Switching functions of the non-linear laws, g = variable - threshold:
      the right-hand side is not smooth where one changes sign.  event_kinds:
      0 a bilinear law, 1 a contact (unilateral) law, where g < 0 means the
-     element has lost contact (a wheel off the road). */
+     element has lost contact (a wheel off the road), 2 a one-sided law's
+     kink (a stop's clearance, a contact damper's pull limit). */
   int n_event;
   const char *const *event_names;
   const int *event_kinds;

@@ -192,6 +192,47 @@ do
     lifts, worst, what))
 end
 
+-- the contacts' statistics (lift-offs, time off the road) at the default
+-- tolerance against rtol 1e-10, on trains where tyres and the seat lift off
+-- briefly: the time off is taken from each step's switching function
+-- (events.c's sim_event_stats: where a contact switches inside a step, the
+-- chord's crossing, not half the step; a step cut at a located switch lay
+-- wholly on one side).  Half the step, as it was, left these 5.2e-3 off
+-- (tyre_FR at 96 km/h) and the reproduction's seat at 42 km/h 15 % off
+-- (8.9 ms of 10.5); the one-sided laws' crossings are located by the
+-- Illinois method (events.c); the lift-offs counted are the same
+do
+  local cfgs = {
+    { "circular{n=10, height=0.075, gap_ratio=2, tire_radius=0.381}", { 14, 42, 64 } },
+    { "circular{n=5, height=0.075, gap_ratio=2, tire_radius=0.381}", { 42, 96 } },
+  }
+  local worst, what, lifts = 0, "?", 0
+  for _, cfg in ipairs(cfgs) do
+    local args = { "--road", cfg[1], "--input", "tandem", "--tire-radius", "0.381", "--window", "passage",
+                   "--units", "si", "-j", "1" }
+    local spec = cases.from_args(args, model)
+    local post = cases.run(spec, cfg[2], {})
+    spec.solver.rtol, spec.solver.atol = 1e-10, 1e-13
+    local ref = cases.run(spec, cfg[2], {})
+    for i = 1, #cfg[2] do
+      for k, c in ipairs(ref[i].contact) do
+        local p = post[i].contact[k]
+        lifts = lifts + c.liftoffs
+        T.ok(p.name == c.name and p.liftoffs == c.liftoffs, string.format("%s at %g km/h on %s: %d lift-offs (rtol 1e-10: %d)",
+          c.name, cfg[2][i], cfg[1], p.liftoffs, c.liftoffs))
+        if c.airborne_s > 1e-4 then
+          local d = math.abs(p.airborne_s - c.airborne_s) / c.airborne_s
+          if d > worst then
+            worst, what = d, string.format("%s at %g km/h: %.4g ms vs %.4g", c.name, cfg[2][i], 1e3 * p.airborne_s, 1e3 * c.airborne_s)
+          end
+        end
+      end
+    end
+  end
+  T.ok(lifts > 20 and worst < 1e-3, string.format(
+    "the time each contact spends off (%d lift-offs) is within 1e-3 of rtol 1e-10's (worst %.1e, %s)", lifts, worst, what))
+end
+
 local _ = road
 local _d = derive
 return T.done()
