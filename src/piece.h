@@ -1,8 +1,9 @@
 /*
 ** src/piece.h: a road piece's formula, inline (internal): z, dz/ds and,
 ** where asked, d2z/ds2 at s.  hd_piece_eval (src/road.c) and the
-** simulator's wheel inputs (src/wheels.c) share it, so the input the
-** integrator sees inside a step is the formula the road documents; the
+** simulator's wheel inputs (src/wheels.c) share it (a cubic in its
+** polynomial form, hd_piece_read), so the input the integrator sees inside
+** a step is the formula the road documents; the
 ** right-hand side asks for no curvature (half the divisions of an arc),
 ** the exact second derivative of the state does.
 */
@@ -79,6 +80,28 @@ static HD_ALWAYS_INLINE void hd_piece_formula(const hd_piece *p, double s, doubl
     if (ddz)
       *ddz = 0.0;
   }
+}
+
+/* The same, with a cubic read by its polynomial in s - s0 (m, set by
+   hd_profile_push): a few multiplications where the Hermite form divides
+   by the piece's length; the same cubic, equal to hd_piece_formula's to
+   rounding.  The simulator's wheel inputs read pieces by it. */
+static HD_ALWAYS_INLINE void hd_piece_read(const hd_piece *p, double s, double *z, double *dz, double *ddz)
+{
+  if (p->kind != HD_PIECE_CUBIC || !(p->s1 > p->s0)) {
+    hd_piece_formula(p, s, z, dz, ddz);
+    return;
+  }
+  const double *m = p->m;
+  if (s < p->s0)
+    s = p->s0;
+  if (s > p->s1)
+    s = p->s1;
+  double x = s - p->s0;
+  *z = m[0] + x * (m[1] + x * (m[2] + x * m[3]));
+  *dz = m[1] + x * (2.0 * m[2] + 3.0 * x * m[3]);
+  if (ddz)
+    *ddz = 2.0 * m[2] + 6.0 * x * m[3];
 }
 
 #endif

@@ -35,13 +35,30 @@ void hd_profile_free(hd_profile *pr)
   hd_profile_init(pr);
 }
 
+/* A cubic's polynomial in x = s - s0 from its Hermite data (value and
+   slope at both ends): the same cubic, in the form the simulator reads
+   (src/piece.h's hd_piece_cubic). */
+static void cubic_polynomial(hd_piece *p)
+{
+  double h = p->s1 - p->s0, z0 = p->c[0], d0 = p->c[1], z1 = p->c[2], d1 = p->c[3];
+  double q = (z1 - z0) / h;
+  p->m[0] = z0;
+  p->m[1] = d0;
+  p->m[2] = (3.0 * q - 2.0 * d0 - d1) / h;
+  p->m[3] = (d0 + d1 - 2.0 * q) / (h * h);
+}
+
 hd_status hd_profile_push(hd_profile *pr, const hd_piece *p)
 {
   hd_piece *np = hd_grow(pr->pieces, &pr->cap, pr->n + 1, sizeof *np);
   if (np == NULL)
     return HD_ENOMEM;
   pr->pieces = np;
-  pr->pieces[pr->n++] = *p;
+  np = &pr->pieces[pr->n++];
+  *np = *p;
+  memset(np->m, 0, sizeof np->m);
+  if (np->kind == HD_PIECE_CUBIC && np->s1 > np->s0)
+    cubic_polynomial(np);
   return HD_OK;
 }
 

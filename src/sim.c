@@ -161,8 +161,9 @@ static int switch_between(sim_ctx *s, double tl, const double *yl, double tr, co
    second derivative, below the integrator's error, and the acceleration
    by d times the jerk).  They end the sampled step (s->fl, s->al), start
    the next one (s->fr, s->ar: have_left, have_right) and make a
-   breakpoint of sim_weigh_samples.  The integration itself is not
-   touched.  No d fits (a graze): nothing is noted.  A switch at a
+   breakpoint of sim_weigh_samples; the right limits are also the next
+   step's first stage (run_segment_step).  No d fits (a graze): nothing is
+   noted.  A switch at a
    segment's ends (t0, t1: already breakpoints) or at the last
    breakpoint's time is left out. */
 static hd_status note_switch(sim_ctx *s, double ts, double t0, double t1, const double *y, const double *f)
@@ -315,8 +316,13 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     started_right = s->have_right;
     s->have_left = s->have_right = 0;
     memcpy(y, ytry, (size_t)n * sizeof(double));
-    memcpy(f, ftry, (size_t)n * sizeof(double));
-    memcpy(a, atry, (size_t)n * sizeof(double));
+    /* the next step starts at a located switch on its right side: every
+       law that switches there in the state that holds after it (the
+       derivatives note_switch took), not in the state ytry gives by
+       rounding (a law still on its old side would enter the next step's
+       first stage) */
+    memcpy(f, started_right ? s->fr : ftry, (size_t)n * sizeof(double));
+    memcpy(a, started_right ? s->ar : atry, (size_t)n * sizeof(double));
     t = tn;
   }
   return HD_OK;

@@ -122,7 +122,7 @@ static inline void input_value(const hd_piece *p, int deriv, double v, double s,
 {
   double z = 0.0, dz = 0.0, ddz = 0.0;
   if (p != NULL)
-    hd_piece_formula(p, s, &z, &dz, udd != NULL || deriv ? &ddz : NULL);
+    hd_piece_read(p, s, &z, &dz, udd != NULL || deriv ? &ddz : NULL);
   if (deriv) {
     *u = dz;
     *ud = v * ddz;
@@ -170,7 +170,7 @@ static inline void eval_inputs(sim_ctx *s, double t, int all)
       continue;
     }
     double z, dz, ddz;
-    hd_piece_formula(piece[j], v * t - off[j], &z, &dz, all ? &ddz : NULL);
+    hd_piece_read(piece[j], v * t - off[j], &z, &dz, all ? &ddz : NULL);
     u[j] = z;
     ud[j] = v * dz;
     if (all)

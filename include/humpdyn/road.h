@@ -32,6 +32,8 @@ typedef struct hd_piece {
   double s0, s1; /* extent [s0, s1] */
   int kind;      /* hd_piece_kind */
   double c[4];
+  double m[4];   /* a cubic's polynomial in s - s0, m0 + m1 x + m2 x^2 + m3 x^3 (hd_profile_push
+                    sets it from c; the simulator reads a cubic by it: no division per call) */
 } hd_piece;
 
 typedef struct hd_profile {

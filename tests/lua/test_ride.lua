@@ -165,12 +165,16 @@ end
 -- they were 1.7e-3 off at 10 km/h; the body's Wk peak at 60 km/h stays
 -- 2.8e-5 off even at rtol 1e-10, a residual of the weighting on the
 -- samples that this bound admits)
-do
-  local args = { "--road", "circular{n=2, height=0.10, tire_radius=0.381, gap=0}", "--input", "tandem",
-                 "--window", "passage", "--units", "si", "-j", "1" }
+-- The second train: the occupant lands on the cushion at 60 km/h while
+-- the seat's contact and its damper switch together; the next step must
+-- start from the derivatives after the switch (sim.c), or the Wk peak was
+-- 6.4e-3 off.
+for _, cfg in ipairs({ { "circular{n=2, height=0.10, tire_radius=0.381, gap=0}", { 10, 30, 60 } },
+                       { "circular{n=5, height=0.10, tire_radius=0.381, gap_ratio=1.5}", { 60 } } }) do
+  local args = { "--road", cfg[1], "--input", "tandem", "--window", "passage", "--units", "si", "-j", "1" }
   local spec = cases.from_args(args, model)
   local chans = cases.channels(spec, { "a_driver", "a_body" }, "Wk")
-  local speeds = { 10, 30, 60 }
+  local speeds = cfg[2]
   local post = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
   spec.solver.channel_states, spec.solver.rtol, spec.solver.atol = 1, 1e-10, 1e-12
   local ref = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
@@ -188,8 +192,8 @@ do
     end
   end
   T.ok(lifts > 0 and worst < 5e-5, string.format(
-    "over contacts that lift off and land (%d lift-offs), the weighting on the samples is within 5e-5 of the filters integrated with the model at rtol 1e-10 (worst %.1e, %s)",
-    lifts, worst, what))
+    "on %s, over contacts that lift off and land (%d lift-offs), the weighting on the samples is within 5e-5 of the filters integrated with the model at rtol 1e-10 (worst %.1e, %s)",
+    cfg[1], lifts, worst, what))
 end
 
 -- the contacts' statistics (lift-offs, time off the road) at the default

@@ -310,8 +310,8 @@ int main(void)
   hd_profile_init(&surface);
   for (int k = 0; k < 5; k++) {
     double s0 = 0.5 * k;
-    hd_piece flat = {s0, s0 + 0.3, HD_PIECE_LINE, {0, 0, 0, 0}};
-    hd_piece cap = {s0 + 0.3, s0 + 0.5, HD_PIECE_ARC, {s0 + 0.4, 0.0, 0.1, 1.0}};
+    hd_piece flat = {s0, s0 + 0.3, HD_PIECE_LINE, {0, 0, 0, 0}, {0, 0, 0, 0}};
+    hd_piece cap = {s0 + 0.3, s0 + 0.5, HD_PIECE_ARC, {s0 + 0.4, 0.0, 0.1, 1.0}, {0, 0, 0, 0}};
     hd_profile_push(&surface, &flat);
     hd_profile_push(&surface, &cap);
   }

@@ -104,7 +104,7 @@ static double exact_state(const exact *ex, int k, double t)
    amplitude U and wavelength L, from s = 0 on. */
 static void road_piece(hd_road *r, int kind, double U, double L)
 {
-  hd_piece p = {0.0, 1e6, kind, {0, 0, 0, 0}};
+  hd_piece p = {0.0, 1e6, kind, {0, 0, 0, 0}, {0, 0, 0, 0}};
   hd_road_init(r);
   if (kind == HD_PIECE_LINE)
     p.c[0] = U;

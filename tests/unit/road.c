@@ -4,11 +4,14 @@
 ** transcription of Appendix C's if/elseif chain, the boundary rule, and
 ** the analytic slopes and curvatures of every piece kind, and a road with
 ** per-input profiles (a cushion's: aligned, measured and freed with its
-** tracks).
+** tracks), and the simulator's reading of a cubic (its polynomial, set by
+** hd_profile_push) against the Hermite form the road documents.
 */
+#include <math.h>
 #include <stdlib.h>
 
 #include "humpdyn/road.h"
+#include "piece.h"
 #include "tap.h"
 
 /* Appendix C (C10h_span_greater_Scr.m) for n humps: the profile height at
@@ -105,10 +108,10 @@ static void appendix_c_profile(void)
 static void piece_derivatives(void)
 {
   hd_piece p[4] = {
-    {0.0, 2.0, HD_PIECE_LINE, {0.1, 0.05, 0, 0}},
-    {0.0, 1.0, HD_PIECE_ARC, {0.5, -3.0, 3.2, 1.0}},
-    {0.0, 1.5, HD_PIECE_SINE, {0.05, 2 * M_PI / 1.5, 0.06, -M_PI / 2}},
-    {0.0, 0.7, HD_PIECE_CUBIC, {0.0, 0.3, 0.05, -0.2}},
+    {0.0, 2.0, HD_PIECE_LINE, {0.1, 0.05, 0, 0}, {0, 0, 0, 0}},
+    {0.0, 1.0, HD_PIECE_ARC, {0.5, -3.0, 3.2, 1.0}, {0, 0, 0, 0}},
+    {0.0, 1.5, HD_PIECE_SINE, {0.05, 2 * M_PI / 1.5, 0.06, -M_PI / 2}, {0, 0, 0, 0}},
+    {0.0, 0.7, HD_PIECE_CUBIC, {0.0, 0.3, 0.05, -0.2}, {0, 0, 0, 0}},
   };
   const char *names[4] = {"line", "arc", "sine", "cubic"};
   for (int k = 0; k < 4; k++) {
@@ -161,8 +164,39 @@ static void per_input_road(void)
   tap_ok(r.n_inputs == 0 && r.inputs == NULL, "freed with the road");
 }
 
+/* A cubic pushed onto a profile is read by the simulator through its
+   polynomial in s - s0 (hd_piece_read): the same value, slope and
+   curvature as the Hermite form to rounding, clamped at the ends alike;
+   the other kinds are read by the formula itself, bit for bit. */
+static void cubic_polynomial(void)
+{
+  hd_profile pr;
+  hd_profile_init(&pr);
+  hd_piece c = {1.25, 1.2573, HD_PIECE_CUBIC, {0.0312, 0.81, 0.0367, 0.64}, {0, 0, 0, 0}};
+  hd_piece a = {0.0, 1.0, HD_PIECE_ARC, {0.5, -3.0, 3.2, 1.0}, {0, 0, 0, 0}};
+  tap_ok(hd_profile_push(&pr, &c) == HD_OK && hd_profile_push(&pr, &a) == HD_OK, "pushed");
+  double worst = 0.0;
+  int same = 1;
+  for (int i = -2; i <= 102; i++) {
+    double s = c.s0 + (c.s1 - c.s0) * i / 100.0, z, dz, ddz, z2, dz2, ddz2;
+    hd_piece_formula(&pr.pieces[0], s, &z, &dz, &ddz);
+    hd_piece_read(&pr.pieces[0], s, &z2, &dz2, &ddz2);
+    double e[3] = {fabs(z2 - z) / (fabs(z) + 1e-3), fabs(dz2 - dz) / (fabs(dz) + 1e-1), fabs(ddz2 - ddz) / (fabs(ddz) + 1.0)};
+    for (int k = 0; k < 3; k++)
+      worst = e[k] > worst ? e[k] : worst;
+    s = a.s0 + (a.s1 - a.s0) * i / 100.0;
+    hd_piece_formula(&pr.pieces[1], s, &z, &dz, &ddz);
+    hd_piece_read(&pr.pieces[1], s, &z2, &dz2, &ddz2);
+    same &= z == z2 && dz == dz2 && ddz == ddz2;
+  }
+  tap_ok(worst < 1e-12, "a cubic's polynomial equals its Hermite form to rounding, clamped alike (worst %.1e)", worst);
+  tap_ok(same, "an arc is read by its formula, bit for bit");
+  hd_profile_free(&pr);
+}
+
 int main(void)
 {
+  cubic_polynomial();
   per_input_road();
   table_4_1();
   appendix_c_profile();

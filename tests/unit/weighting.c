@@ -168,20 +168,20 @@ static void sawtooth_road(hd_road *road, int n)
   for (int b = 0; b < 6; b++) {
     double start = n == 0 ? (b == 0 ? 0 : s) : 1.0 + 10.0 * b;
     if (start > s) {
-      hd_piece flat = {s, start, HD_PIECE_LINE, {0, 0, 0, 0}};
+      hd_piece flat = {s, start, HD_PIECE_LINE, {0, 0, 0, 0}, {0, 0, 0, 0}};
       hd_profile_push(&road->track[1], &flat);
       s = start;
     }
     int cycles = n == 0 ? (int)(10.0 / T0) : n;
     for (int k = 0; k < cycles; k++) {
-      hd_piece up = {s, s + T0 / 2, HD_PIECE_LINE, {0, 2 / T0, 0, 0}};
-      hd_piece up2 = {s + T0 / 2, s + T0, HD_PIECE_LINE, {-1, 2 / T0, 0, 0}};
+      hd_piece up = {s, s + T0 / 2, HD_PIECE_LINE, {0, 2 / T0, 0, 0}, {0, 0, 0, 0}};
+      hd_piece up2 = {s + T0 / 2, s + T0, HD_PIECE_LINE, {-1, 2 / T0, 0, 0}, {0, 0, 0, 0}};
       hd_profile_push(&road->track[1], &up);
       hd_profile_push(&road->track[1], &up2);
       s += T0;
     }
   }
-  hd_piece flat = {s, 61.0, HD_PIECE_LINE, {0, 0, 0, 0}};
+  hd_piece flat = {s, 61.0, HD_PIECE_LINE, {0, 0, 0, 0}, {0, 0, 0, 0}};
   hd_profile_push(&road->track[1], &flat);
 }
 
@@ -212,7 +212,7 @@ static void sinusoids(void)
   const double A = 3.0, f = 2.0, T = 10.0;
   hd_road road;
   hd_road_init(&road);
-  hd_piece p = {0, 100, HD_PIECE_SINE, {A, 2 * M_PI * f, 0, 0}};
+  hd_piece p = {0, 100, HD_PIECE_SINE, {A, 2 * M_PI * f, 0, 0}, {0, 0, 0, 0}};
   hd_profile_push(&road.track[1], &p);
   double m[HD_METRIC_COUNT];
   run_channel(&road, T, NULL, m);
@@ -226,7 +226,7 @@ static void sinusoids(void)
   for (int k = 0; k < 3; k++) {
     double fs[3] = {1.0, 5.0, 16.0};
     hd_road_init(&road);
-    hd_piece q = {0, 100, HD_PIECE_SINE, {A, 2 * M_PI * fs[k], 0, 0}};
+    hd_piece q = {0, 100, HD_PIECE_SINE, {A, 2 * M_PI * fs[k], 0, 0}, {0, 0, 0, 0}};
     hd_profile_push(&road.track[1], &q);
     run_channel(&road, 60.0, "Wk", m);
     hd_filter F;
