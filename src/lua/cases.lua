@@ -249,18 +249,26 @@ function M.seat_outputs(model, driver)
 end
 
 -- The channels of a seat (x and y through Wd, z and the floor through Wk,
--- each with its quadratures), to follow `base` channels already in a
--- case's list; and the seat entry of sim.run (their 1-based numbers).
+-- each with its quadratures), to follow the channels already in a case's
+-- list (`chans`); and the seat entry of sim.run (their 1-based numbers).
+-- An axis whose signal and filter a channel of the list weighs already,
+-- with its quadratures (the driver's vertical output through Wk), is that
+-- channel: the filter runs once.
 M.SEAT_AXES = { "x", "y", "z", "floor" }
-function M.seat_channels(spec, seat, base)
+function M.seat_channels(spec, seat, chans)
   local list, entry = {}, {}
   for _, axis in ipairs(M.SEAT_AXES) do
     local name = seat[axis]
     if name then
-      list[#list + 1] = { output = M.output_index(spec.model, name), coef = M.accel_coefficients(spec.model, spec.values, name),
-                          filter = (axis == "x" or axis == "y") and "Wd" or "Wk", quadratures = true,
-                          name = name .. "/" .. axis }
-      entry[axis] = base + #list
+      local output, filter = M.output_index(spec.model, name), (axis == "x" or axis == "y") and "Wd" or "Wk"
+      for k, ch in ipairs(chans) do
+        if not entry[axis] and ch.output == output and ch.filter == filter and ch.quadratures then entry[axis] = k end
+      end
+      if not entry[axis] then
+        list[#list + 1] = { output = output, coef = M.accel_coefficients(spec.model, spec.values, name), filter = filter,
+                            quadratures = true, name = name .. "/" .. axis }
+        entry[axis] = #chans + #list
+      end
     end
   end
   return list, entry

@@ -352,7 +352,7 @@ local function seat_of(model, spec, roles, present, chans)
   local cases = require "hd.cases"
   local seat = spec.units == "si" and present.driver and chans and cases.seat_outputs(model, roles.driver) or nil
   if not seat then return nil, nil end
-  local extra, entry = cases.seat_channels(spec, seat, #chans)
+  local extra, entry = cases.seat_channels(spec, seat, chans)
   for _, c in ipairs(extra) do chans[#chans + 1] = c end
   return seat, { entry }
 end

@@ -453,7 +453,7 @@ function M.run_cases(ctx, spec)
         for _, o in ipairs(outs) do if (mi.labels[o] or o) == "driver" or o == "a_driver" then driver = driver or o end end
         local seat = driver and cases_mod.seat_outputs(model, driver)
         if seat then
-          local extra, entry = cases_mod.seat_channels({ model = model, values = values }, seat, #chans)
+          local extra, entry = cases_mod.seat_channels({ model = model, values = values }, seat, chans)
           for _, ch in ipairs(extra) do chans[#chans + 1] = ch end
           seats, seat_label = { entry }, mi.labels[driver] or driver
         end
