@@ -308,18 +308,68 @@ local function storage(ctx, name)
   return (ctx.large and PART2[name]) and "HD_PART_FN " or "static "
 end
 
-local function emit_function(w, ctx, signature, args, roots, comment)
-  local body = writer.new()
-  body.depth = 1
-  local flops = ctx.g:emit(body, roots)
-  local text = table.concat(body.lines, "\n")
-  w:comment("%s\n(%d floating-point operations)", comment, flops)
-  w:line("%svoid %s", storage(ctx, signature:match("^([%w_]+)")), signature)
-  w:push("{")
+-- A large model's functions are printed in pieces of at most PIECE
+-- statements, each a C function of its own (gen/dag.lua: emit_pieces).
+M.PIECE = 200
+
+-- The names of a signature's parameters, in order.
+local function param_names(params)
+  local out = {}
+  for a in (params .. ","):gmatch("([%w_]+)%s*,") do out[#out + 1] = a end
+  return out
+end
+
+-- A function body's lines: void the arguments it does not read.
+local function print_body(w, lines, args)
+  local text = table.concat(lines, "\n")
   for _, a in ipairs(args) do
     if not text:find("[^%w_]" .. a .. "%[") then w:line("(void)%s;", a) end
   end
-  for _, l in ipairs(body.lines) do w.lines[#w.lines + 1] = l end
+  for _, l in ipairs(lines) do w:line("%s", l) end
+end
+
+-- Emit a function whose body computes roots; unused arguments are voided.
+-- prefix (optional) goes before the storage class (HD_OPTIMIZE).  A large
+-- model's function of more than PIECE statements is printed as pieces in
+-- the order its roots need the values (each piece a static, never inlined
+-- function; the values they share pass through a scratch array on the
+-- caller's stack), then the function that calls them in turn.  The
+-- statements are the same either way, so are the numbers.
+local function emit_function(w, ctx, signature, args, roots, comment, prefix)
+  prefix = prefix or ""
+  local name, params = signature:match("^([%w_]+)(%b())")
+  params = params:sub(2, -2)
+  local pieces, n_slot, flops
+  if ctx.large then
+    pieces, n_slot, flops = ctx.g:emit_pieces(roots, M.PIECE)
+  else
+    local body = writer.new()
+    flops = ctx.g:emit(body, roots)
+    pieces = { body.lines }
+  end
+  if #pieces > 1 then
+    local all = param_names(params)
+    all[#all + 1] = "s"
+    for k, lines in ipairs(pieces) do
+      w:comment("%s, piece %d of %d (its statements %d to %d)", name, k, #pieces, (k - 1) * M.PIECE + 1, (k - 1) * M.PIECE + #lines)
+      w:line("%sstatic HD_NOINLINE void %s_%d(%s,\n    double *restrict s)", prefix, name, k, params)
+      w:push("{")
+      print_body(w, lines, all)
+      w:pop("}")
+      w:blank()
+    end
+  end
+  w:comment("%s\n(%d floating-point operations%s)", comment, flops,
+    #pieces > 1 and string.format(", in %d pieces", #pieces) or "")
+  w:line("%s%svoid %s", prefix, storage(ctx, name), signature)
+  w:push("{")
+  if #pieces > 1 then
+    w:line("double s[%d];", math.max(n_slot, 1))
+    local call = table.concat(param_names(params), ", ")
+    for k = 1, #pieces do w:line("%s_%d(%s, s);", name, k, call) end
+  else
+    print_body(w, pieces[1] or {}, args)
+  end
   w:pop("}")
   w:blank()
   return flops
@@ -334,22 +384,14 @@ end
 
 local function emit_jacobian(w, ctx)
   local N = 2 * #ctx.model.coords
-  local body = writer.new()
-  body.depth = 1
-  local flops = ctx.g:emit(body, ctx.jac)
-  local text = table.concat(body.lines, "\n")
   local nnz = 0
   for _, e in ipairs(ctx.jac) do if e[1]:match("^dfdx") then nnz = nnz + 1 end end
-  w:comment("The exact Jacobian df/dx (row-major %dx%d; the constant part comes from\nw) and df/dt = df/du ud + df/dud udd.  Only the %d entries of df/dx that\ncan be non-zero are written: the caller clears dfdx once.\n(%d floating-point operations)%s", N, N, nnz, flops,
-    ctx.large and "\n(A large model's: built at -O1; implicit steppers call it, and their LU costs far more.)" or "")
-  w:line("%s%svoid jacobian(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict udd, const double *restrict w, double *restrict dfdx, double *restrict dfdt)", ctx.large and "HD_OPTIMIZE(\"O1\") " or "", storage(ctx, "jacobian"))
-  w:push("{")
-  for _, a in ipairs({ "x", "u", "ud", "udd", "w" }) do
-    if not text:find("[^%w_]" .. a .. "%[") then w:line("(void)%s;", a) end
-  end
-  for _, l in ipairs(body.lines) do w.lines[#w.lines + 1] = l end
-  w:pop("}")
-  w:blank()
+  emit_function(w, ctx,
+    "jacobian(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict udd, const double *restrict w, double *restrict dfdx, double *restrict dfdt)",
+    { "x", "u", "ud", "udd", "w" }, ctx.jac,
+    string.format("The exact Jacobian df/dx (row-major %dx%d; the constant part comes from\nw) and df/dt = df/du ud + df/dud udd.  Only the %d entries of df/dx that\ncan be non-zero are written: the caller clears dfdx once.%s", N, N, nnz,
+      ctx.large and "\n(A large model's: built without optimisation; implicit steppers call it,\nand the LU of its matrix costs far more.)" or ""),
+    ctx.large and "HD_OPTIMIZE(\"O0\") " or nil)
 end
 
 local function emit_state_accel(w, ctx)

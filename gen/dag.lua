@@ -159,10 +159,10 @@ local function render(n, ctx, locals)
   return s
 end
 
--- Emit statements computing roots = { {target, node}, ... } (target is a
--- C lvalue such as "dxdt[8]") through writer w.  Returns the number of
--- floating-point operations in the emitted code (a cost measure).
-function G:emit(w, roots)
+-- The nodes the roots reach, how often each is used (by other reached
+-- nodes and by the roots), and the floating-point operations of the
+-- reached nodes (a cost measure).
+local function reached(self, roots)
   local reach, uses = {}, {}
   local function visit(n)
     uses[n] = (uses[n] or 0) + 1
@@ -171,9 +171,29 @@ function G:emit(w, roots)
     for _, c in ipairs(children(n)) do visit(c) end
   end
   for _, r in ipairs(roots) do visit(r[2]) end
+  local flops = 0
+  for _, n in ipairs(self.nodes) do
+    if reach[n] then
+      if n.op == "sum" then flops = flops + #n.terms - 1
+      elseif n.op == "mul" or n.op == "neg" or n.op == "select" or n.op == "call" then flops = flops + 1 end
+    end
+  end
+  return reach, uses, flops
+end
+
+-- Whether a reached node gets a named local (used more than once, or
+-- given a name) rather than being inlined into its one user.
+local function is_local(n, uses)
+  return n.op ~= "leaf" and n.op ~= "const" and (n.local_name ~= nil or uses[n] > 1)
+end
+
+-- Emit statements computing roots = { {target, node}, ... } (target is a
+-- C lvalue such as "dxdt[8]") through writer w.  Returns the number of
+-- floating-point operations in the emitted code (a cost measure).
+function G:emit(w, roots)
+  local reach, uses, flops = reached(self, roots)
   local locals = {}
   local decls = {}
-  local flops = 0
   for _, n in ipairs(self.nodes) do
     if reach[n] then
       if n.op == "leaf" and n.decl and not decls[n.decl] then
@@ -184,22 +204,119 @@ function G:emit(w, roots)
   end
   local counter = 0
   for _, n in ipairs(self.nodes) do
-    if reach[n] and n.op ~= "leaf" and n.op ~= "const" then
-      if n.op == "sum" then flops = flops + #n.terms - 1
-      elseif n.op == "mul" or n.op == "neg" or n.op == "select" then flops = flops + 1
-      elseif n.op == "call" then flops = flops + 1 end
-      if n.local_name or uses[n] > 1 then
-        local name = n.local_name
-        if not name then counter = counter + 1; name = "t" .. counter end
-        w:line("const double %s = %s;", name, render(n, 0, locals))
-        locals[n] = name
-      end
+    if reach[n] and is_local(n, uses) then
+      local name = n.local_name
+      if not name then counter = counter + 1; name = "t" .. counter end
+      w:line("const double %s = %s;", name, render(n, 0, locals))
+      locals[n] = name
     end
   end
   for _, r in ipairs(roots) do
     w:line("%s = %s;", r[1], render(r[2], 0, locals))
   end
   return flops
+end
+
+-- The statements of emit() in the order the roots need them (depth
+-- first, root by root): { node, target (a root's lvalue, or nil for a
+-- local), refs (the locals and leaves its expression reads) }.  A value
+-- is then computed just before its first use, not with every value of
+-- its kind at the top: GCC's register allocator, combiner and dead-store
+-- passes grow faster than the live values of a function, and a large
+-- model's right-hand side runs faster too.
+local function schedule(roots, uses)
+  local list, done = {}, {}
+  local define
+  -- the locals and leaves an inlined expression reads, defining the locals
+  local function collect(n, refs)
+    for _, c in ipairs(children(n)) do
+      if c.op == "leaf" then refs[#refs + 1] = c
+      elseif is_local(c, uses) then define(c); refs[#refs + 1] = c
+      elseif c.op ~= "const" then collect(c, refs) end
+    end
+  end
+  define = function(n)
+    if done[n] then return end
+    done[n] = true
+    local refs = {}
+    collect(n, refs)
+    list[#list + 1] = { node = n, refs = refs }
+  end
+  for _, r in ipairs(roots) do
+    local n, refs = r[2], {}
+    if n.op == "leaf" then refs[1] = n
+    elseif is_local(n, uses) then define(n); refs[1] = n
+    elseif n.op ~= "const" then collect(n, refs) end
+    list[#list + 1] = { node = n, target = r[1], refs = refs }
+  end
+  return list
+end
+
+-- The statements of emit() for one function split into pieces of at most
+-- size statements each (a large model: each piece becomes its own C
+-- function, and GCC's time grows faster than a function's size), in the
+-- order of schedule().  A local one piece computes and a later one reads
+-- passes through the scratch array s (s[k] = name; after it is computed,
+-- const double name = s[k]; at the top of the reader); each piece
+-- declares the leaves it reads.  The statements and their operands are
+-- those emit() writes, so the numbers are the same bits.  Returns the
+-- pieces (a list of line lists), the scratch length and the flops.
+function G:emit_pieces(roots, size)
+  local _, uses, flops = reached(self, roots)
+  local list = schedule(roots, uses)
+  local piece_of = {}
+  for k, st in ipairs(list) do
+    st.piece = (k - 1) // size + 1
+    if not st.target then piece_of[st.node] = st.piece end
+  end
+  -- scratch slots: the locals read by a later piece than their own
+  local slot_of, n_slot = {}, 0
+  for _, st in ipairs(list) do
+    for _, c in ipairs(st.refs) do
+      local p = piece_of[c]
+      if p and p < st.piece and not slot_of[c] then slot_of[c] = n_slot; n_slot = n_slot + 1 end
+    end
+  end
+  local pieces, locals, counter = {}, {}, 0
+  local current, declared
+  for _, st in ipairs(list) do
+    if st.piece ~= #pieces then
+      current = {}
+      pieces[#pieces + 1] = current
+      declared = {}
+      current.head, current.loads, current.body = {}, {}, {}
+    end
+    for _, c in ipairs(st.refs) do
+      if not declared[c] then
+        declared[c] = true
+        if c.op == "leaf" then
+          if c.decl then current.head[#current.head + 1] = c.decl end
+        elseif piece_of[c] ~= st.piece then
+          current.loads[#current.loads + 1] = string.format("const double %s = s[%d];", locals[c], slot_of[c])
+        end
+      end
+    end
+    local n = st.node
+    if st.target then
+      current.body[#current.body + 1] = string.format("%s = %s;", st.target, render(n, 0, locals))
+    else
+      local name = n.local_name
+      if not name then counter = counter + 1; name = "t" .. counter end
+      current.body[#current.body + 1] = string.format("const double %s = %s;", name, render(n, 0, locals))
+      locals[n] = name
+      declared[n] = true
+      if slot_of[n] then current.body[#current.body + 1] = string.format("s[%d] = %s;", slot_of[n], name) end
+    end
+  end
+  local out = {}
+  for k, p in ipairs(pieces) do
+    local lines = {}
+    for _, l in ipairs(p.head) do lines[#lines + 1] = l end
+    for _, l in ipairs(p.loads) do lines[#lines + 1] = l end
+    for _, l in ipairs(p.body) do lines[#lines + 1] = l end
+    out[k] = lines
+  end
+  return out, n_slot, flops
 end
 
 -- The C expression of a node with no locals (for one-off expressions).

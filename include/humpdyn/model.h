@@ -30,6 +30,15 @@
 #define HD_OPTIMIZE(level)
 #endif
 
+/* A piece of a large model's function (gen/cgen.lua prints one in pieces
+   of a few hundred statements): kept out of line, or the compiler would
+   inline the pieces back into one function as large as before. */
+#if defined(__GNUC__)
+#define HD_NOINLINE __attribute__((noinline))
+#else
+#define HD_NOINLINE
+#endif
+
 typedef struct hd_model_type {
   int abi;                  /* HD_MODEL_ABI of the generator that wrote it */
   const char *name;         /* model name */

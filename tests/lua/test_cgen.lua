@@ -152,8 +152,8 @@ do
 end
 
 -- a large model (gen/cgen.lua's LARGE_DOF coordinates or more): its C is
--- compiled in two halves at once, precompute without optimisation and the
--- Jacobian at -O1, and writes only the Jacobian's pattern; the same
+-- compiled in two halves at once, precompute and the Jacobian without
+-- optimisation, and writes only the Jacobian's pattern; the same
 -- numbers as the matrix engine
 do
   local dsl = require "gen.dsl"
@@ -164,6 +164,85 @@ do
   T.ok(ctx.large and text:find("#define HD_PARTS 2", 1, true) and text:find('HD_OPTIMIZE("O0") static int precompute', 1, true)
     and not text:find("dfdx[k] = 0.0", 1, true), "a large model's C: two halves, precompute at -O0, no clearing of the Jacobian")
   compare_engines(m, nil, 50)
+end
+
+-- a large model's functions in pieces (gen/cgen.lua's PIECE statements
+-- each, in the order their roots need them, sharing values through a
+-- scratch array) compute the same bits as the plain emission: a chain of
+-- LARGE_DOF + 2 masses with bilinear dampers, bump stops and a contact
+-- tyre, at random states (right-hand side, outputs, Jacobian, second
+-- derivative) and over a hump (the switching functions too)
+do
+  local dsl = require "gen.dsl"
+  local road = require "hd.road"
+  local n = cgen.LARGE_DOF + 2
+  local L = { string.format('model { name = "chain_nl%d", title = "a chain with non-linear laws" }', n),
+    'road { "y", x = 0 }',
+    'local p = params { { "m", 20, "kg", "mass" }, { "k", 2e4, "N/m", "stiffness" }, { "c", 300, "N*s/m", "damping" },',
+    '  { "beta", 0.5, "1", "rebound ratio" }, { "kb", 1e5, "N/m", "bump stop" } }' }
+  for i = 1, n do
+    local below = i == 1 and "y" or ("z" .. (i - 1))
+    L[#L + 1] = string.format('mass { "z%d", m = p.m }', i)
+    L[#L + 1] = string.format('spring { "s%d", "z%d", "%s", k = %s, law = %s }', i, i, below, i == 1 and "10 * p.k" or "p.k",
+      i == 1 and "contact()" or "{ linear(), clearance { gap = 0.002, k = p.kb } }")
+    L[#L + 1] = string.format('damper { "d%d", "z%d", "%s", c = p.c, law = bilinear { beta = p.beta } }', i, i, below)
+  end
+  L[#L + 1] = string.format('output { "a_top", accel = "z%d" }', n)
+  L[#L + 1] = 'output { "a_1", accel = "z1" }'
+  local src = table.concat(L, "\n") .. "\n"
+  local saved_large, saved_piece = cgen.LARGE_DOF, cgen.PIECE
+  local function build(large_dof, piece, tag)
+    cgen.LARGE_DOF, cgen.PIECE = large_dof, piece
+    local ok, m, text, h = pcall(function()
+      local m = dsl.load_string(src .. "-- " .. tag .. "\n", "chain_nl.lua", { resolve = models.resolver(true) })
+      derive.derive(m)
+      local text = cgen.generate(m, { hash = "x" })
+      return m, text, runtime.generated(m)
+    end)
+    cgen.LARGE_DOF, cgen.PIECE = saved_large, saved_piece
+    if not ok then error(m, 0) end
+    return m, text, h
+  end
+  local m, plain_text, plain = build(math.huge, saved_piece, "plain")
+  local _, split_text, split = build(saved_large, 40, "pieces")
+  T.ok(not plain_text:find("HD_NOINLINE", 1, true) and select(2, split_text:gsub("HD_NOINLINE void events_", "")) >= 2
+    and select(2, split_text:gsub("HD_NOINLINE void rhs_", "")) >= 4,
+    "the plain emission is one function each; in pieces, the right-hand side and the switching functions are several")
+  local p = runtime.param_vector(m, derive.values(m))
+  local N = 2 * n
+  local same = true
+  for _ = 1, 50 do
+    local x, u, ud, udd = {}, {}, {}, {}
+    for i = 1, n do x[i] = rnd(-0.01, 0.01) end
+    for i = n + 1, N do x[i] = rnd(-1, 1) end
+    u[1], ud[1], udd[1] = rnd(0, 0.02), rnd(-1, 1), rnd(-10, 10)
+    local a = { sim.eval(plain, p, x, u, ud, udd) }
+    local b = { sim.eval(split, p, x, u, ud, udd) }
+    for k = 1, 5 do
+      local ra, rb = a[k], b[k]
+      for i = 1, #ra do
+        if type(ra[i]) == "table" then
+          for j = 1, #ra[i] do same = same and ra[i][j] == rb[i][j] end
+        else
+          same = same and ra[i] == rb[i]
+        end
+      end
+    end
+  end
+  T.ok(same, "pieces = plain emission, bit for bit, at 50 random states (f, outputs, Jacobian, df/dt, second derivative)")
+  local rd = road.build(road.parse("circular{n=2, height=0.05, gap=0.5, tire_radius=0.381}"), "thesis")
+  local function run(h)
+    return sim.run({ model = h, threads = 1, cases = { { road = rd, params = p, speed = 30 / 3.6, t_end = 1.5,
+      n_samples = 301, series = true, metrics = { 1, 2 } } } })[1]
+  end
+  local ra, rb = run(plain), run(split)
+  local equal = ra.status == rb.status and #ra.series.t == #rb.series.t
+  for k = 1, #ra.series.t do
+    equal = equal and ra.series.t[k] == rb.series.t[k]
+    for i = 1, #ra.series.out[k] do equal = equal and ra.series.out[k][i] == rb.series.out[k][i] end
+  end
+  T.ok(equal and ra.n_rhs == rb.n_rhs, string.format("pieces = plain emission over a hump, bit for bit (%d samples, %s right-hand sides)",
+    #ra.series.t, tostring(ra.n_rhs)))
 end
 
 os.execute("rm -rf '" .. cache .. "'")
