@@ -230,6 +230,13 @@ end
 function Expr:key()
   local k = self._key
   if k then return k end
+  local m, q = next(self.terms)
+  if m and next(self.terms, m) == nil then
+    -- (one term, the most common coefficient: no list to sort)
+    k = Q.tostring(q) .. "[" .. m.key .. "]"
+    self._key = k
+    return k
+  end
   local list = term_list(self)
   sort(list, function(x, y) return x[1].key < y[1].key end)
   local parts = {}
@@ -296,6 +303,28 @@ function M.mul(a, b)
         if Q.is_zero(v) then v = nil end
       end
       acc[m] = v
+    end
+  end
+  return new(acc)
+end
+
+-- The sum of the products a * b over list = { {a, b}, ... }, in one
+-- pass: the value of summing the products one by one (the arithmetic is
+-- exact), without an expression per product.
+function M.sum_products(list)
+  local acc = {}
+  for _, ab in ipairs(list) do
+    for ma, qa in pairs(lift(ab[1]).terms) do
+      for mb, qb in pairs(lift(ab[2]).terms) do
+        local m = mono_mul(ma, mb)
+        local v = Q.mul(qa, qb)
+        local old = acc[m]
+        if old then
+          v = Q.add(old, v)
+          if Q.is_zero(v) then v = nil end
+        end
+        acc[m] = v
+      end
     end
   end
   return new(acc)
@@ -832,6 +861,8 @@ end
 -- The sign (1 or -1) of the first term in printing order (0 for zero):
 -- the emitters' canonical sign, without building the term list.
 function Expr:lead_sign()
+  local m, q = next(self.terms)
+  if m and next(self.terms, m) == nil then return Q.sign(q) end
   local list = sorted_terms(self)
   if #list == 0 then return 0 end
   return Q.sign(list[1][2])

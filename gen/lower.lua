@@ -568,11 +568,11 @@ end
 -- Scatter coefficient of group grp into the acceleration of coordinate i:
 -- -(Minv J^T)_i.
 local function scatter_coef(ctx, grp, i)
-  local s = E.ZERO
+  local list = {}
   for _, j in ipairs(ctx.block_of[i]) do
-    if not grp.J[j]:is_zero() then s = s - ctx.inv[i][j] * grp.J[j] end
+    if not grp.J[j]:is_zero() then list[#list + 1] = { ctx.inv[i][j], grp.J[j] } end
   end
-  return s
+  return -E.sum_products(list)
 end
 
 -- Scatter coefficients of every group, sparse: sc[k] = { {i, coef}, ... }
@@ -705,7 +705,7 @@ local function jacobian_entries(ctx)
           local row = sym and ic[2] * sym
           for _, j in ipairs(cols) do
             local e = entry(ic[1], j, rate)
-            if sym then e.syms[#e.syms + 1] = row * grp.J[j]
+            if sym then e.syms[#e.syms + 1] = { row, grp.J[j] }
             else e.list[#e.list + 1] = { ic[2] * grp.J[j], node } end
             if clip then
               local ed = entry(ic[1], j, false)
@@ -722,7 +722,7 @@ local function jacobian_entries(ctx)
   for _, key in ipairs(order) do
     local e = acc[key]
     local nodes = {}
-    local sym = E.sum(e.syms)
+    local sym = E.sum_products(e.syms)
     if not sym:is_zero() then
       local s, node = coef_node(ctx, sym)
       nodes[#nodes + 1] = { s, node }

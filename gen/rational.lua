@@ -40,6 +40,7 @@ end
 
 -- Build a normalised rational n/d from integers.
 local function make(n, d)
+  if d == 1 then return setmetatable({ n, 1 }, Q) end
   if d == 0 then error("division by zero in a rational coefficient", 0) end
   if d < 0 then n, d = -n, -d end
   local g = gcd(n, d)
