@@ -295,6 +295,55 @@ local function emit_input_geometry(w, ctx)
   w:blank()
 end
 
+-- "a + st*k" for a loop's index expression.
+local function index_expr(a, st)
+  local k = st == 1 and "k" or string.format("%d*k", st)
+  return a == 0 and k or string.format("%d + %s", a, k)
+end
+
+-- A large model's roots that only copy, in runs: target[a + st k] = a
+-- leaf source[b + ss k] (or one constant), k = 0 .. len - 1, at least
+-- MIN_RUN long (the velocities in dx/dt, the Jacobian's ones and the
+-- zeros of df/dt); returns the loops that write them and the other roots.
+local MIN_RUN = 8
+local function copy_runs(roots)
+  local function parse(r)
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    local n = r[2]
+    if not tname then return nil end
+    if n.op == "const" then return { t = tname, ti = tonumber(ti), src = n.text } end
+    if n.op == "leaf" and n.decl then
+      local sname, si = n.decl:match("= ([%w_]+)%[(%d+)%];$")
+      if sname then return { t = tname, ti = tonumber(ti), src = sname, si = tonumber(si) } end
+    end
+    return nil
+  end
+  local parsed = {}
+  for i, r in ipairs(roots) do parsed[i] = parse(r) or false end
+  local loops, rest, i = {}, {}, 1
+  while i <= #roots do
+    local a, b = parsed[i], parsed[i + 1]
+    local len = 1
+    if a and b and a.t == b.t and a.src == b.src and (a.si == nil) == (b.si == nil) and b.ti > a.ti then
+      local st, ss = b.ti - a.ti, a.si and (b.si - a.si) or 0
+      len = 2
+      while true do
+        local c = parsed[i + len]
+        if not (c and c.t == a.t and c.src == a.src and c.ti == a.ti + len * st
+                and (a.si == nil and c.si == nil or (a.si and c.si == a.si + len * ss))) then break end
+        len = len + 1
+      end
+      if len >= MIN_RUN then
+        local value = a.si and string.format("%s[%s]", a.src, index_expr(a.si, ss)) or a.src
+        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), value)
+      end
+    end
+    if len < MIN_RUN then rest[#rest + 1] = roots[i]; len = 1 end
+    i = i + len
+  end
+  return loops, rest
+end
+
 -- Emit a function whose body computes roots; unused arguments are voided.
 -- A large model's C is compiled in two halves at once (the cache's
 -- compile, src/lua/runtime.lua): HD_PART = 1 builds precompute, the
@@ -328,6 +377,55 @@ local function print_body(w, lines, args)
   for _, l in ipairs(lines) do w:line("%s", l) end
 end
 
+-- "a + st*k" for a loop's index expression.
+local function index_expr(a, st)
+  local k = st == 1 and "k" or string.format("%d*k", st)
+  return a == 0 and k or string.format("%d + %s", a, k)
+end
+
+-- A large model's roots that only copy, in runs: target[a + st k] = a
+-- leaf source[b + ss k] (or one constant), k = 0 .. len - 1, at least
+-- MIN_RUN long (the velocities in dx/dt, the Jacobian's ones and the
+-- zeros of df/dt); returns the loops that write them and the other roots.
+local MIN_RUN = 8
+local function copy_runs(roots)
+  local function parse(r)
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    local n = r[2]
+    if not tname then return nil end
+    if n.op == "const" then return { t = tname, ti = tonumber(ti), src = n.text } end
+    if n.op == "leaf" and n.decl then
+      local sname, si = n.decl:match("= ([%w_]+)%[(%d+)%];$")
+      if sname then return { t = tname, ti = tonumber(ti), src = sname, si = tonumber(si) } end
+    end
+    return nil
+  end
+  local parsed = {}
+  for i, r in ipairs(roots) do parsed[i] = parse(r) or false end
+  local loops, rest, i = {}, {}, 1
+  while i <= #roots do
+    local a, b = parsed[i], parsed[i + 1]
+    local len = 1
+    if a and b and a.t == b.t and a.src == b.src and (a.si == nil) == (b.si == nil) and b.ti > a.ti then
+      local st, ss = b.ti - a.ti, a.si and (b.si - a.si) or 0
+      len = 2
+      while true do
+        local c = parsed[i + len]
+        if not (c and c.t == a.t and c.src == a.src and c.ti == a.ti + len * st
+                and (a.si == nil and c.si == nil or (a.si and c.si == a.si + len * ss))) then break end
+        len = len + 1
+      end
+      if len >= MIN_RUN then
+        local value = a.si and string.format("%s[%s]", a.src, index_expr(a.si, ss)) or a.src
+        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), value)
+      end
+    end
+    if len < MIN_RUN then rest[#rest + 1] = roots[i]; len = 1 end
+    i = i + len
+  end
+  return loops, rest
+end
+
 -- Emit a function whose body computes roots; unused arguments are voided.
 -- prefix (optional) goes before the storage class (HD_OPTIMIZE).  A large
 -- model's function of more than PIECE statements is printed as pieces in
@@ -340,7 +438,9 @@ local function emit_function(w, ctx, signature, args, roots, comment, prefix)
   local name, params = signature:match("^([%w_]+)(%b())")
   params = params:sub(2, -2)
   local pieces, n_slot, flops
+  local loops = {}
   if ctx.large then
+    loops, roots = copy_runs(roots)
     pieces, n_slot, flops = ctx.g:emit_pieces(roots, M.PIECE)
   else
     local body = writer.new()
@@ -351,7 +451,7 @@ local function emit_function(w, ctx, signature, args, roots, comment, prefix)
     local all = param_names(params)
     all[#all + 1] = "s"
     for k, lines in ipairs(pieces) do
-      w:comment("%s, piece %d of %d (its statements %d to %d)", name, k, #pieces, (k - 1) * M.PIECE + 1, (k - 1) * M.PIECE + #lines)
+      w:comment("%s, piece %d of %d", name, k, #pieces)
       w:line("%sstatic HD_NOINLINE void %s_%d(%s,\n    double *restrict s)", prefix, name, k, params)
       w:push("{")
       print_body(w, lines, all)
@@ -365,10 +465,13 @@ local function emit_function(w, ctx, signature, args, roots, comment, prefix)
   w:push("{")
   if #pieces > 1 then
     w:line("double s[%d];", math.max(n_slot, 1))
+    for _, l in ipairs(loops) do w:line("%s", l) end
     local call = table.concat(param_names(params), ", ")
     for k = 1, #pieces do w:line("%s_%d(%s, s);", name, k, call) end
   else
-    print_body(w, pieces[1] or {}, args)
+    local lines = table.move(loops, 1, #loops, 1, {})
+    table.move(pieces[1] or {}, 1, #(pieces[1] or {}), #lines + 1, lines)
+    print_body(w, lines, args)
   end
   w:pop("}")
   w:blank()
