@@ -43,8 +43,11 @@
 --       directional, rotational and combined elements: units_source()), and
 --       the floating-point operations of their right-hand side per element
 --       (equal at both sizes: the cost is linear in the elements)
---   model_build_s_3d200   a 200-DOF model of 3-D units generated, compiled (two
---                         halves at once) and loaded, from a fresh cache entry
+--   model_build_s_3d200, model_build_cpu_s_3d200
+--       a 200-DOF model of 3-D units generated, compiled (two halves at
+--       once) and loaded, from a fresh cache entry: its wall time (the one
+--       figure in wall time: what a user waits for), and the CPU of the
+--       generation and of the compilers (what a loaded machine shares)
 --   implicit_ms_chain200_msbdf  one second of a 200-DOF chain with msbdf (GSL's
 --                         dense LU, through OpenBLAS where it is linked)
 --   input_ms_envelope, input_ms_tandem, input_ms_footprint,
@@ -295,17 +298,27 @@ local function plain_loop_figures(m8, g, p, croad, tc, reps)
   line("sim_rtol_plain_loop", "%.3g", chosen)
 end
 
--- A 200-DOF model: generated, compiled and loaded from a fresh cache
--- entry (its C in two halves at once), and one case with msbdf.
-local function large_model_figures()
+-- A 200-DOF model generated, compiled and loaded from a fresh cache
+-- entry (its C in two halves at once), builds times: their wall time and
+-- the CPU of the generation and of the compilers (the entry is removed
+-- after each); then one case of a 200-DOF chain with msbdf.
+local function large_model_figures(builds)
   local src = M.units_source(25)
   local m = dsl.load_string(src, "units25.lua", { resolve = models.resolver(true) })
   derive.derive(m)
-  m.source_text = src .. string.format("-- bench %d %.9f\n", sys.pid(), sys.clock()) -- a new cache entry
-  local w0 = sys.clock()
-  local h = runtime.generated(m)
-  line("model_build_s_3d200", "%.2f (generate, cc, load: wall)", sys.clock() - w0)
-  os.remove(string.format("%s/%s-%s.so", runtime.cache_dir(), m.name, runtime.model_hash(m)))
+  local walls, cpus = {}, {}
+  for k = 1, builds do
+    m.source_text = src .. string.format("-- bench %d %.9f %d\n", sys.pid(), sys.clock(), k) -- a new cache entry
+    local w0, c0, k0 = sys.clock(), bench.cpu(), bench.children_cpu()
+    runtime.generated(m)
+    walls[k] = sys.clock() - w0
+    cpus[k] = bench.cpu() - c0 + bench.children_cpu() - k0
+    local cache, so = runtime.cache_dir(), string.format("%s-%s.so", m.name, runtime.cache_key(m))
+    cache:remove(so)
+    cache:remove((so:gsub("%.so$", ".sum")))
+  end
+  report("model_build_s_3d200", walls, "%.2f")
+  report("model_build_cpu_s_3d200", cpus, "%.2f")
   local chain = dsl.load_string(M.chain_source(200), "chain200.lua", { resolve = models.resolver(true) })
   derive.derive(chain)
   local hc = runtime.generated(chain)
@@ -386,7 +399,7 @@ function M.run(opts)
       ctx.flops_rhs / #m.elements, ctx.flops_rhs, #m.elements, #m.all_coords - dof))
   end
 
-  large_model_figures()
+  large_model_figures(math.min(reps, 3))
 
   -- the enveloping inputs per case against the rigid envelope
   do
