@@ -295,56 +295,6 @@ local function emit_input_geometry(w, ctx)
   w:blank()
 end
 
--- "a + st*k" for a loop's index expression.
-local function index_expr(a, st)
-  local k = st == 1 and "k" or string.format("%d*k", st)
-  return a == 0 and k or string.format("%d + %s", a, k)
-end
-
--- A large model's roots that only copy, in runs: target[a + st k] = a
--- leaf source[b + ss k] (or one constant), k = 0 .. len - 1, at least
--- MIN_RUN long (the velocities in dx/dt, the Jacobian's ones and the
--- zeros of df/dt); returns the loops that write them and the other roots.
-local MIN_RUN = 8
-local function copy_runs(roots)
-  local function parse(r)
-    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
-    local n = r[2]
-    if not tname then return nil end
-    if n.op == "const" then return { t = tname, ti = tonumber(ti), src = n.text } end
-    if n.op == "leaf" and n.decl then
-      local sname, si = n.decl:match("= ([%w_]+)%[(%d+)%];$")
-      if sname then return { t = tname, ti = tonumber(ti), src = sname, si = tonumber(si) } end
-    end
-    return nil
-  end
-  local parsed = {}
-  for i, r in ipairs(roots) do parsed[i] = parse(r) or false end
-  local loops, rest, i = {}, {}, 1
-  while i <= #roots do
-    local a, b = parsed[i], parsed[i + 1]
-    local len = 1
-    if a and b and a.t == b.t and a.src == b.src and (a.si == nil) == (b.si == nil) and b.ti > a.ti then
-      local st, ss = b.ti - a.ti, a.si and (b.si - a.si) or 0
-      len = 2
-      while true do
-        local c = parsed[i + len]
-        if not (c and c.t == a.t and c.src == a.src and c.ti == a.ti + len * st
-                and (a.si == nil and c.si == nil or (a.si and c.si == a.si + len * ss))) then break end
-        len = len + 1
-      end
-      if len >= MIN_RUN then
-        local value = a.si and string.format("%s[%s]", a.src, index_expr(a.si, ss)) or a.src
-        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), value)
-      end
-    end
-    if len < MIN_RUN then rest[#rest + 1] = roots[i]; len = 1 end
-    i = i + len
-  end
-  return loops, rest
-end
-
--- Emit a function whose body computes roots; unused arguments are voided.
 -- A large model's C is compiled in two halves at once (the cache's
 -- compile, src/lua/runtime.lua): HD_PART = 1 builds precompute, the
 -- right-hand side and the descriptor, HD_PART = 2 the functions below;
@@ -383,41 +333,33 @@ local function index_expr(a, st)
   return a == 0 and k or string.format("%d + %s", a, k)
 end
 
--- A large model's roots that only copy, in runs: target[a + st k] = a
--- leaf source[b + ss k] (or one constant), k = 0 .. len - 1, at least
--- MIN_RUN long (the velocities in dx/dt, the Jacobian's ones and the
--- zeros of df/dt); returns the loops that write them and the other roots.
+-- A large model's roots that set one constant, in runs: target[a + st k]
+-- = c, k = 0 .. len - 1, at least MIN_RUN long (the Jacobian's ones and
+-- the zeros of df/dt); returns the loops that write them and the other
+-- roots.  (Runs of copies, such as the velocities in dx/dt, stay
+-- statements: as a loop they made the right-hand side of a 48-DOF model
+-- 10 % slower, the values being loaded twice.)
 local MIN_RUN = 8
-local function copy_runs(roots)
-  local function parse(r)
-    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
-    local n = r[2]
-    if not tname then return nil end
-    if n.op == "const" then return { t = tname, ti = tonumber(ti), src = n.text } end
-    if n.op == "leaf" and n.decl then
-      local sname, si = n.decl:match("= ([%w_]+)%[(%d+)%];$")
-      if sname then return { t = tname, ti = tonumber(ti), src = sname, si = tonumber(si) } end
-    end
-    return nil
-  end
+local function constant_runs(roots)
   local parsed = {}
-  for i, r in ipairs(roots) do parsed[i] = parse(r) or false end
+  for i, r in ipairs(roots) do
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    parsed[i] = tname and r[2].op == "const" and { t = tname, ti = tonumber(ti), c = r[2].text } or false
+  end
   local loops, rest, i = {}, {}, 1
   while i <= #roots do
     local a, b = parsed[i], parsed[i + 1]
     local len = 1
-    if a and b and a.t == b.t and a.src == b.src and (a.si == nil) == (b.si == nil) and b.ti > a.ti then
-      local st, ss = b.ti - a.ti, a.si and (b.si - a.si) or 0
+    if a and b and a.t == b.t and a.c == b.c and b.ti > a.ti then
+      local st = b.ti - a.ti
       len = 2
       while true do
         local c = parsed[i + len]
-        if not (c and c.t == a.t and c.src == a.src and c.ti == a.ti + len * st
-                and (a.si == nil and c.si == nil or (a.si and c.si == a.si + len * ss))) then break end
+        if not (c and c.t == a.t and c.c == a.c and c.ti == a.ti + len * st) then break end
         len = len + 1
       end
       if len >= MIN_RUN then
-        local value = a.si and string.format("%s[%s]", a.src, index_expr(a.si, ss)) or a.src
-        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), value)
+        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), a.c)
       end
     end
     if len < MIN_RUN then rest[#rest + 1] = roots[i]; len = 1 end
@@ -440,7 +382,7 @@ local function emit_function(w, ctx, signature, args, roots, comment, prefix)
   local pieces, n_slot, flops
   local loops = {}
   if ctx.large then
-    loops, roots = copy_runs(roots)
+    loops, roots = constant_runs(roots)
     pieces, n_slot, flops = ctx.g:emit_pieces(roots, M.PIECE)
   else
     local body = writer.new()
