@@ -583,9 +583,10 @@ end
 function M.generate(model, opts)
   opts = opts or {}
   local ctx = lower.lower(model)
-  -- a large model (LARGE_DOF coordinates or more): its seldom-run functions
-  -- are built at lower optimisation (HD_OPTIMIZE, model.h), which keeps a
-  -- 200-DOF model's compile time within a few seconds
+  -- a large model (LARGE_DOF coordinates or more): its functions in pieces
+  -- (emit_function), the seldom-run ones built without optimisation
+  -- (HD_OPTIMIZE, model.h), the file in two halves compiled at once: a
+  -- 200-DOF model compiles in about a second
   ctx.large = #model.coords >= M.LARGE_DOF
   local w = writer.new()
   emit_header(w, model, opts)

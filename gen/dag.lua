@@ -8,6 +8,9 @@
 -- roots through gen.writer: only the nodes the roots reach, a named local
 -- for every node used more than once (or given a name), everything else
 -- inlined, in creation order (which is a topological order).
+-- emit_pieces() returns the same statements in the order the roots need
+-- them, cut into pieces that share values through a scratch array (a
+-- large model's functions, one C function per piece).
 
 local Q = require "gen.rational"
 
