@@ -368,13 +368,69 @@ local function constant_runs(roots)
   return loops, rest
 end
 
+-- A large model's roots that are a work-vector entry or its negative
+-- (target[k] = w[j], target[k] = -w[j]: the constant part of the
+-- Jacobian), at least MIN_RUN of a target and sign: as tables of {k, j}
+-- (printed by print_tables) and a loop over each; returns the tables, the
+-- loops, the negations they make (flops) and the other roots.
+local function work_tables(roots, name)
+  local groups, order, of = {}, {}, {}
+  for i, r in ipairs(roots) do
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    local n, sign = r[2], 1
+    if n.op == "neg" then n, sign = n.arg, -1 end
+    local j = tname and n.op == "leaf" and n.text:match("^w%[(%d+)%]$")
+    if j then
+      local key = tname .. (sign > 0 and "_w" or "_minus_w")
+      local grp = groups[key]
+      if not grp then
+        grp = { t = tname, sign = sign, name = name .. "_" .. key, rows = {} }
+        groups[key] = grp
+        order[#order + 1] = grp
+      end
+      grp.rows[#grp.rows + 1] = { tonumber(ti), tonumber(j) }
+      of[i] = grp
+    end
+  end
+  local tables, loops, negs, rest = {}, {}, 0, {}
+  for _, grp in ipairs(order) do
+    if #grp.rows >= MIN_RUN then
+      tables[#tables + 1] = grp
+      loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s[k][0]] = %sw[%s[k][1]];", #grp.rows, grp.t, grp.name,
+        grp.sign < 0 and "-" or "", grp.name)
+      if grp.sign < 0 then negs = negs + #grp.rows end
+    end
+  end
+  for i, r in ipairs(roots) do
+    if not (of[i] and #of[i].rows >= MIN_RUN) then rest[#rest + 1] = r end
+  end
+  return tables, loops, negs, rest
+end
+
+-- The tables of work_tables, eight rows to a line.
+local function print_tables(w, tables)
+  for _, t in ipairs(tables) do
+    w:push("static const int %s[%d][2] = {", t.name, #t.rows)
+    for i = 1, #t.rows, 8 do
+      local parts = {}
+      for k = i, math.min(i + 7, #t.rows) do parts[#parts + 1] = string.format("{%d, %d}", t.rows[k][1], t.rows[k][2]) end
+      w:line("%s,", table.concat(parts, ", "))
+    end
+    w:pop("};")
+  end
+end
+
 -- Emit a function whose body computes roots; unused arguments are voided.
 -- prefix (optional) goes before the storage class (HD_OPTIMIZE).  A large
 -- model's function of more than PIECE statements is printed as pieces in
 -- the order its roots need the values (each piece a static, never inlined
 -- function; the values they share pass through a scratch array on the
 -- caller's stack), then the function that calls them in turn.  The
--- statements are the same either way, so are the numbers.
+-- statements are the same either way, so are the numbers.  Its roots that
+-- set a constant or copy a work-vector entry are loops in a function of
+-- their own, name_fill, built with the default optimisation (a table of
+-- 1800 entries compiles in no time; as statements without optimisation
+-- they were a sixth of a 200-DOF model's compile).
 local function emit_function(w, ctx, signature, args, roots, comment, prefix)
   prefix = prefix or ""
   local name, params = signature:match("^([%w_]+)(%b())")
@@ -382,8 +438,22 @@ local function emit_function(w, ctx, signature, args, roots, comment, prefix)
   local pieces, n_slot, flops
   local loops = {}
   if ctx.large then
+    local tables, tloops, negs
     loops, roots = constant_runs(roots)
+    tables, tloops, negs, roots = work_tables(roots, name)
+    table.move(tloops, 1, #tloops, #loops + 1, loops)
     pieces, n_slot, flops = ctx.g:emit_pieces(roots, M.PIECE)
+    flops = flops + negs
+    if #loops > 0 then
+      print_tables(w, tables)
+      w:comment("%s: its entries that are constants or work-vector entries", name)
+      w:line("static HD_NOINLINE void %s_fill(%s)", name, params)
+      w:push("{")
+      print_body(w, loops, param_names(params))
+      w:pop("}")
+      w:blank()
+      loops = { string.format("%s_fill(%s);", name, table.concat(param_names(params), ", ")) }
+    end
   else
     local body = writer.new()
     flops = ctx.g:emit(body, roots)
