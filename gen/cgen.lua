@@ -8,11 +8,16 @@
 --   header, precompute (parameter checks, inverted mass blocks, the static
 --   equilibrium, the work vector), event_mask, input_geometry, rhs,
 --   jacobian, state_accel, events, outputs, descriptor.
+-- A large model (LARGE_DOF coordinates or more) is laid out for a short
+-- compile: functions in pieces (gen/dag.lua's emit_pieces), constant
+-- entries as loops and tables, the work vector as a program of
+-- gen/slots.lua, two halves compiled at once (docs/design.md, 5.5).
 -- The graph is built whole before anything is printed, so every emitter
 -- sees the final work vector.
 
 local lower = require "gen.lower"
 local writer = require "gen.writer"
+local slots = require "gen.slots"
 
 local M = {}
 
@@ -160,6 +165,54 @@ local function emit_spd_solve(w)
   w:blank()
 end
 
+-- A large model's work-vector slots as a program (gen/slots.lua), and the
+-- stack machine that runs it.
+local function emit_slot_program(w, prog)
+  local function rows(list, per)
+    for i = 1, #list, per do w:line("%s,", table.concat(list, ", ", i, math.min(i + per - 1, #list))) end
+  end
+  w:comment("precompute's work-vector slots as a program for eval_slots (gen/slots.lua): %d slots,\n%d operations and operands", prog.stores, #prog.code)
+  w:push("static const int slot_code[%d] = {", #prog.code)
+  local code = {}
+  for i, c in ipairs(prog.code) do code[i] = tostring(c) end
+  rows(code, 20)
+  w:pop("};")
+  w:push("static const double slot_consts[%d] = {", math.max(#prog.consts, 1))
+  rows(#prog.consts > 0 and prog.consts or { "0.0" }, 10)
+  w:pop("};")
+  w:blank()
+  local op = slots.OP
+  w:comment("Run a program of gen/slots.lua: a stack machine whose operations are those\nof the C expressions it was made from, in their order (the same bits).  k: its\nconstants; v: the values of the names it reads.")
+  w:line("static void eval_slots(const int *code, const double *k, const double *v, double *restrict w)")
+  w:push("{")
+  w:line("double st[%d];", math.max(prog.depth, 1))
+  w:line("int sp = -1;")
+  w:push("for (;;) {")
+  w:push("switch (*code++) {")
+  w:line("case %d: return;", op.END)
+  w:line("case %d: st[++sp] = v[*code++]; break;", op.VAR)
+  w:line("case %d: st[++sp] = k[*code++]; break;", op.CONST)
+  w:line("case %d: st[sp - 1] = st[sp - 1] + st[sp]; sp--; break;", op.ADD)
+  w:line("case %d: st[sp - 1] = st[sp - 1] - st[sp]; sp--; break;", op.SUB)
+  w:line("case %d: st[sp - 1] = st[sp - 1] * st[sp]; sp--; break;", op.MUL)
+  w:line("case %d: st[sp - 1] = st[sp - 1] / st[sp]; sp--; break;", op.DIV)
+  w:line("case %d: st[sp] = -st[sp]; break;", op.NEG)
+  w:line("case %d: w[*code++] = st[sp--]; break;", op.STORE)
+  w:line("case %d: st[sp] = st[sp] + v[*code++]; break;", op.ADDV)
+  w:line("case %d: st[sp] = st[sp] - v[*code++]; break;", op.SUBV)
+  w:line("case %d: st[sp] = st[sp] * v[*code++]; break;", op.MULV)
+  w:line("case %d: st[sp] = st[sp] / v[*code++]; break;", op.DIVV)
+  w:line("case %d: st[sp] = st[sp] + k[*code++]; break;", op.ADDK)
+  w:line("case %d: st[sp] = st[sp] - k[*code++]; break;", op.SUBK)
+  w:line("case %d: st[sp] = st[sp] * k[*code++]; break;", op.MULK)
+  w:line("case %d: st[sp] = st[sp] / k[*code++]; break;", op.DIVK)
+  w:line("default: return;")
+  w:pop("}")
+  w:pop("}")
+  w:pop("}")
+  w:blank()
+end
+
 -- The static equilibrium under gravity, K q_s = G, and the static
 -- compression of every element that needs it.
 local function emit_static(body, ctx, namefn)
@@ -233,8 +286,20 @@ local function emit_precompute(w, ctx)
     body:pop("}")
   end
   if ctx.static_order then emit_static(body, ctx, namefn) end
+  -- (a large model's slots as a program for eval_slots, where they parse)
+  local prog = ctx.large and slots.new()
   for idx, e in ipairs(ctx.slots) do
-    body:line("w[%d] = %s;", idx - 1, e:to_c(namefn))
+    local text = e:to_c(namefn)
+    if not (prog and slots.add(prog, idx - 1, text)) then body:line("w[%d] = %s;", idx - 1, text) end
+  end
+  if prog and prog.stores > 0 then
+    body:push("{")
+    body:line("double v[%d];", #prog.names)
+    for i, name in ipairs(prog.names) do body:line("v[%d] = %s;", i - 1, name) end
+    body:line("eval_slots(slot_code, slot_consts, v, w);")
+    body:pop("}")
+  else
+    prog = nil
   end
   -- whether each switching function is a real kink at these parameters (a
   -- bilinear law with beta = 1 is linear)
@@ -254,6 +319,7 @@ local function emit_precompute(w, ctx)
     emit_spd_helper(w, largest)
   end
   if ctx.static_order then emit_spd_solve(w) end
+  if prog then emit_slot_program(w, slots.finish(prog)) end
   w:comment("Check the parameters p and fill the work vector w (%d doubles) once\nper case.  Returns 0, or 1 + the index of the failed check.%s", #ctx.slots + #ctx.events,
     ctx.large and "\n(A large model's: built without optimisation, it runs once per case.)" or "")
   w:line("%sstatic int precompute(const double *restrict p, double *restrict w)", ctx.large and "HD_OPTIMIZE(\"O0\") " or "")
