@@ -8,11 +8,16 @@
 --   header, precompute (parameter checks, inverted mass blocks, the static
 --   equilibrium, the work vector), event_mask, input_geometry, rhs,
 --   jacobian, state_accel, events, outputs, descriptor.
+-- A large model (LARGE_DOF coordinates or more) is laid out for a short
+-- compile: functions in pieces (gen/dag.lua's emit_pieces), constant
+-- entries as loops and tables, the work vector as a program of
+-- gen/slots.lua, two halves compiled at once (docs/design.md, 5.5).
 -- The graph is built whole before anything is printed, so every emitter
 -- sees the final work vector.
 
 local lower = require "gen.lower"
 local writer = require "gen.writer"
+local slots = require "gen.slots"
 
 local M = {}
 
@@ -160,6 +165,54 @@ local function emit_spd_solve(w)
   w:blank()
 end
 
+-- A large model's work-vector slots as a program (gen/slots.lua), and the
+-- stack machine that runs it.
+local function emit_slot_program(w, prog)
+  local function rows(list, per)
+    for i = 1, #list, per do w:line("%s,", table.concat(list, ", ", i, math.min(i + per - 1, #list))) end
+  end
+  w:comment("precompute's work-vector slots as a program for eval_slots (gen/slots.lua): %d slots,\n%d operations and operands", prog.stores, #prog.code)
+  w:push("static const int slot_code[%d] = {", #prog.code)
+  local code = {}
+  for i, c in ipairs(prog.code) do code[i] = tostring(c) end
+  rows(code, 20)
+  w:pop("};")
+  w:push("static const double slot_consts[%d] = {", math.max(#prog.consts, 1))
+  rows(#prog.consts > 0 and prog.consts or { "0.0" }, 10)
+  w:pop("};")
+  w:blank()
+  local op = slots.OP
+  w:comment("Run a program of gen/slots.lua: a stack machine whose operations are those\nof the C expressions it was made from, in their order (the same bits).  k: its\nconstants; v: the values of the names it reads.")
+  w:line("static void eval_slots(const int *code, const double *k, const double *v, double *restrict w)")
+  w:push("{")
+  w:line("double st[%d];", math.max(prog.depth, 1))
+  w:line("int sp = -1;")
+  w:push("for (;;) {")
+  w:push("switch (*code++) {")
+  w:line("case %d: return;", op.END)
+  w:line("case %d: st[++sp] = v[*code++]; break;", op.VAR)
+  w:line("case %d: st[++sp] = k[*code++]; break;", op.CONST)
+  w:line("case %d: st[sp - 1] = st[sp - 1] + st[sp]; sp--; break;", op.ADD)
+  w:line("case %d: st[sp - 1] = st[sp - 1] - st[sp]; sp--; break;", op.SUB)
+  w:line("case %d: st[sp - 1] = st[sp - 1] * st[sp]; sp--; break;", op.MUL)
+  w:line("case %d: st[sp - 1] = st[sp - 1] / st[sp]; sp--; break;", op.DIV)
+  w:line("case %d: st[sp] = -st[sp]; break;", op.NEG)
+  w:line("case %d: w[*code++] = st[sp--]; break;", op.STORE)
+  w:line("case %d: st[sp] = st[sp] + v[*code++]; break;", op.ADDV)
+  w:line("case %d: st[sp] = st[sp] - v[*code++]; break;", op.SUBV)
+  w:line("case %d: st[sp] = st[sp] * v[*code++]; break;", op.MULV)
+  w:line("case %d: st[sp] = st[sp] / v[*code++]; break;", op.DIVV)
+  w:line("case %d: st[sp] = st[sp] + k[*code++]; break;", op.ADDK)
+  w:line("case %d: st[sp] = st[sp] - k[*code++]; break;", op.SUBK)
+  w:line("case %d: st[sp] = st[sp] * k[*code++]; break;", op.MULK)
+  w:line("case %d: st[sp] = st[sp] / k[*code++]; break;", op.DIVK)
+  w:line("default: return;")
+  w:pop("}")
+  w:pop("}")
+  w:pop("}")
+  w:blank()
+end
+
 -- The static equilibrium under gravity, K q_s = G, and the static
 -- compression of every element that needs it.
 local function emit_static(body, ctx, namefn)
@@ -233,8 +286,20 @@ local function emit_precompute(w, ctx)
     body:pop("}")
   end
   if ctx.static_order then emit_static(body, ctx, namefn) end
+  -- (a large model's slots as a program for eval_slots, where they parse)
+  local prog = ctx.large and slots.new()
   for idx, e in ipairs(ctx.slots) do
-    body:line("w[%d] = %s;", idx - 1, e:to_c(namefn))
+    local text = e:to_c(namefn)
+    if not (prog and slots.add(prog, idx - 1, text)) then body:line("w[%d] = %s;", idx - 1, text) end
+  end
+  if prog and prog.stores > 0 then
+    body:push("{")
+    body:line("double v[%d];", #prog.names)
+    for i, name in ipairs(prog.names) do body:line("v[%d] = %s;", i - 1, name) end
+    body:line("eval_slots(slot_code, slot_consts, v, w);")
+    body:pop("}")
+  else
+    prog = nil
   end
   -- whether each switching function is a real kink at these parameters (a
   -- bilinear law with beta = 1 is linear)
@@ -254,6 +319,7 @@ local function emit_precompute(w, ctx)
     emit_spd_helper(w, largest)
   end
   if ctx.static_order then emit_spd_solve(w) end
+  if prog then emit_slot_program(w, slots.finish(prog)) end
   w:comment("Check the parameters p and fill the work vector w (%d doubles) once\nper case.  Returns 0, or 1 + the index of the failed check.%s", #ctx.slots + #ctx.events,
     ctx.large and "\n(A large model's: built without optimisation, it runs once per case.)" or "")
   w:line("%sstatic int precompute(const double *restrict p, double *restrict w)", ctx.large and "HD_OPTIMIZE(\"O0\") " or "")
@@ -295,7 +361,6 @@ local function emit_input_geometry(w, ctx)
   w:blank()
 end
 
--- Emit a function whose body computes roots; unused arguments are voided.
 -- A large model's C is compiled in two halves at once (the cache's
 -- compile, src/lua/runtime.lua): HD_PART = 1 builds precompute, the
 -- right-hand side and the descriptor, HD_PART = 2 the functions below;
@@ -308,18 +373,184 @@ local function storage(ctx, name)
   return (ctx.large and PART2[name]) and "HD_PART_FN " or "static "
 end
 
-local function emit_function(w, ctx, signature, args, roots, comment)
-  local body = writer.new()
-  body.depth = 1
-  local flops = ctx.g:emit(body, roots)
-  local text = table.concat(body.lines, "\n")
-  w:comment("%s\n(%d floating-point operations)", comment, flops)
-  w:line("%svoid %s", storage(ctx, signature:match("^([%w_]+)")), signature)
-  w:push("{")
+-- A large model's functions are printed in pieces of at most PIECE
+-- statements, each a C function of its own (gen/dag.lua: emit_pieces).
+M.PIECE = 200
+
+-- The names of a signature's parameters, in order.
+local function param_names(params)
+  local out = {}
+  for a in (params .. ","):gmatch("([%w_]+)%s*,") do out[#out + 1] = a end
+  return out
+end
+
+-- A function body's lines: void the arguments it does not read.
+local function print_body(w, lines, args)
+  local text = table.concat(lines, "\n")
   for _, a in ipairs(args) do
     if not text:find("[^%w_]" .. a .. "%[") then w:line("(void)%s;", a) end
   end
-  for _, l in ipairs(body.lines) do w.lines[#w.lines + 1] = l end
+  for _, l in ipairs(lines) do w:line("%s", l) end
+end
+
+-- "a + st*k" for a loop's index expression.
+local function index_expr(a, st)
+  local k = st == 1 and "k" or string.format("%d*k", st)
+  return a == 0 and k or string.format("%d + %s", a, k)
+end
+
+-- A large model's roots that set one constant, in runs: target[a + st k]
+-- = c, k = 0 .. len - 1, at least MIN_RUN long (the Jacobian's ones and
+-- the zeros of df/dt); returns the loops that write them and the other
+-- roots.  (Runs of copies, such as the velocities in dx/dt, stay
+-- statements: as a loop they made the right-hand side of a 48-DOF model
+-- 10 % slower, the values being loaded twice.)
+local MIN_RUN = 8
+local function constant_runs(roots)
+  local parsed = {}
+  for i, r in ipairs(roots) do
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    parsed[i] = tname and r[2].op == "const" and { t = tname, ti = tonumber(ti), c = r[2].text } or false
+  end
+  local loops, rest, i = {}, {}, 1
+  while i <= #roots do
+    local a, b = parsed[i], parsed[i + 1]
+    local len = 1
+    if a and b and a.t == b.t and a.c == b.c and b.ti > a.ti then
+      local st = b.ti - a.ti
+      len = 2
+      while true do
+        local c = parsed[i + len]
+        if not (c and c.t == a.t and c.c == a.c and c.ti == a.ti + len * st) then break end
+        len = len + 1
+      end
+      if len >= MIN_RUN then
+        loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s] = %s;", len, a.t, index_expr(a.ti, st), a.c)
+      end
+    end
+    if len < MIN_RUN then rest[#rest + 1] = roots[i]; len = 1 end
+    i = i + len
+  end
+  return loops, rest
+end
+
+-- A large model's roots that are a work-vector entry or its negative
+-- (target[k] = w[j], target[k] = -w[j]: the constant part of the
+-- Jacobian), at least MIN_RUN of a target and sign: as tables of {k, j}
+-- (printed by print_tables) and a loop over each; returns the tables, the
+-- loops, the negations they make (flops) and the other roots.
+local function work_tables(roots, name)
+  local groups, order, of = {}, {}, {}
+  for i, r in ipairs(roots) do
+    local tname, ti = r[1]:match("^([%w_]+)%[(%d+)%]$")
+    local n, sign = r[2], 1
+    if n.op == "neg" then n, sign = n.arg, -1 end
+    local j = tname and n.op == "leaf" and n.text:match("^w%[(%d+)%]$")
+    if j then
+      local key = tname .. (sign > 0 and "_w" or "_minus_w")
+      local grp = groups[key]
+      if not grp then
+        grp = { t = tname, sign = sign, name = name .. "_" .. key, rows = {} }
+        groups[key] = grp
+        order[#order + 1] = grp
+      end
+      grp.rows[#grp.rows + 1] = { tonumber(ti), tonumber(j) }
+      of[i] = grp
+    end
+  end
+  local tables, loops, negs, rest = {}, {}, 0, {}
+  for _, grp in ipairs(order) do
+    if #grp.rows >= MIN_RUN then
+      tables[#tables + 1] = grp
+      loops[#loops + 1] = string.format("for (int k = 0; k < %d; k++) %s[%s[k][0]] = %sw[%s[k][1]];", #grp.rows, grp.t, grp.name,
+        grp.sign < 0 and "-" or "", grp.name)
+      if grp.sign < 0 then negs = negs + #grp.rows end
+    end
+  end
+  for i, r in ipairs(roots) do
+    if not (of[i] and #of[i].rows >= MIN_RUN) then rest[#rest + 1] = r end
+  end
+  return tables, loops, negs, rest
+end
+
+-- The tables of work_tables, eight rows to a line.
+local function print_tables(w, tables)
+  for _, t in ipairs(tables) do
+    w:push("static const int %s[%d][2] = {", t.name, #t.rows)
+    for i = 1, #t.rows, 8 do
+      local parts = {}
+      for k = i, math.min(i + 7, #t.rows) do parts[#parts + 1] = string.format("{%d, %d}", t.rows[k][1], t.rows[k][2]) end
+      w:line("%s,", table.concat(parts, ", "))
+    end
+    w:pop("};")
+  end
+end
+
+-- Emit a function whose body computes roots; unused arguments are voided.
+-- prefix (optional) goes before the storage class (HD_OPTIMIZE).  A large
+-- model's function of more than PIECE statements is printed as pieces in
+-- the order its roots need the values (each piece a static, never inlined
+-- function; the values they share pass through a scratch array on the
+-- caller's stack), then the function that calls them in turn.  The
+-- statements are the same either way, so are the numbers.  Its roots that
+-- set a constant or copy a work-vector entry are loops in a function of
+-- their own, name_fill, built with the default optimisation (a table of
+-- 1800 entries compiles in no time; as statements without optimisation
+-- they were a sixth of a 200-DOF model's compile).
+local function emit_function(w, ctx, signature, args, roots, comment, prefix)
+  prefix = prefix or ""
+  local name, params = signature:match("^([%w_]+)(%b())")
+  params = params:sub(2, -2)
+  local pieces, n_slot, flops
+  local loops = {}
+  if ctx.large then
+    local tables, tloops, negs
+    loops, roots = constant_runs(roots)
+    tables, tloops, negs, roots = work_tables(roots, name)
+    table.move(tloops, 1, #tloops, #loops + 1, loops)
+    pieces, n_slot, flops = ctx.g:emit_pieces(roots, M.PIECE)
+    flops = flops + negs
+    if #loops > 0 then
+      print_tables(w, tables)
+      w:comment("%s: its entries that are constants or work-vector entries", name)
+      w:line("static HD_NOINLINE void %s_fill(%s)", name, params)
+      w:push("{")
+      print_body(w, loops, param_names(params))
+      w:pop("}")
+      w:blank()
+      loops = { string.format("%s_fill(%s);", name, table.concat(param_names(params), ", ")) }
+    end
+  else
+    local body = writer.new()
+    flops = ctx.g:emit(body, roots)
+    pieces = { body.lines }
+  end
+  if #pieces > 1 then
+    local all = param_names(params)
+    all[#all + 1] = "s"
+    for k, lines in ipairs(pieces) do
+      w:comment("%s, piece %d of %d", name, k, #pieces)
+      w:line("%sstatic HD_NOINLINE void %s_%d(%s,\n    double *restrict s)", prefix, name, k, params)
+      w:push("{")
+      print_body(w, lines, all)
+      w:pop("}")
+      w:blank()
+    end
+  end
+  w:comment("%s\n(%d floating-point operations%s)", comment, flops,
+    #pieces > 1 and string.format(", in %d pieces", #pieces) or "")
+  w:line("%s%svoid %s", prefix, storage(ctx, name), signature)
+  w:push("{")
+  if #pieces > 1 then
+    w:line("double s[%d];", math.max(n_slot, 1))
+    for _, l in ipairs(loops) do w:line("%s", l) end
+    local call = table.concat(param_names(params), ", ")
+    for k = 1, #pieces do w:line("%s_%d(%s, s);", name, k, call) end
+  else
+    local lines = table.move(loops, 1, #loops, 1, {})
+    table.move(pieces[1] or {}, 1, #(pieces[1] or {}), #lines + 1, lines)
+    print_body(w, lines, args)
+  end
   w:pop("}")
   w:blank()
   return flops
@@ -334,22 +565,14 @@ end
 
 local function emit_jacobian(w, ctx)
   local N = 2 * #ctx.model.coords
-  local body = writer.new()
-  body.depth = 1
-  local flops = ctx.g:emit(body, ctx.jac)
-  local text = table.concat(body.lines, "\n")
   local nnz = 0
   for _, e in ipairs(ctx.jac) do if e[1]:match("^dfdx") then nnz = nnz + 1 end end
-  w:comment("The exact Jacobian df/dx (row-major %dx%d; the constant part comes from\nw) and df/dt = df/du ud + df/dud udd.  Only the %d entries of df/dx that\ncan be non-zero are written: the caller clears dfdx once.\n(%d floating-point operations)%s", N, N, nnz, flops,
-    ctx.large and "\n(A large model's: built at -O1; implicit steppers call it, and their LU costs far more.)" or "")
-  w:line("%s%svoid jacobian(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict udd, const double *restrict w, double *restrict dfdx, double *restrict dfdt)", ctx.large and "HD_OPTIMIZE(\"O1\") " or "", storage(ctx, "jacobian"))
-  w:push("{")
-  for _, a in ipairs({ "x", "u", "ud", "udd", "w" }) do
-    if not text:find("[^%w_]" .. a .. "%[") then w:line("(void)%s;", a) end
-  end
-  for _, l in ipairs(body.lines) do w.lines[#w.lines + 1] = l end
-  w:pop("}")
-  w:blank()
+  emit_function(w, ctx,
+    "jacobian(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict udd, const double *restrict w, double *restrict dfdx, double *restrict dfdt)",
+    { "x", "u", "ud", "udd", "w" }, ctx.jac,
+    string.format("The exact Jacobian df/dx (row-major %dx%d; the constant part comes from\nw) and df/dt = df/du ud + df/dud udd.  Only the %d entries of df/dx that\ncan be non-zero are written: the caller clears dfdx once.%s", N, N, nnz,
+      ctx.large and "\n(A large model's: built without optimisation; implicit steppers call it,\nand the LU of its matrix costs far more.)" or ""),
+    ctx.large and "HD_OPTIMIZE(\"O0\") " or nil)
 end
 
 local function emit_state_accel(w, ctx)
@@ -477,6 +700,10 @@ end
 local function emit_parts(w)
   w:comment("A large model: compiled in two halves at once (-DHD_PART=1 and 2), or as one file.")
   w:line("#define HD_PARTS 2")
+  w:comment("GCC's post-reload scheduling and dead-store passes take a sixth of the compile of\nstraight-line code and do not make it faster (nor change its numbers).")
+  w:line("#if defined(__GNUC__) && !defined(__clang__)")
+  w:line('#pragma GCC optimize("no-schedule-insns2", "no-dse", "no-tree-dse")')
+  w:line("#endif")
   w:line("#if defined(HD_PART)")
   w:line('#define HD_PART_FN __attribute__((visibility("hidden")))')
   w:line("#else")
@@ -496,9 +723,10 @@ end
 function M.generate(model, opts)
   opts = opts or {}
   local ctx = lower.lower(model)
-  -- a large model (LARGE_DOF coordinates or more): its seldom-run functions
-  -- are built at lower optimisation (HD_OPTIMIZE, model.h), which keeps a
-  -- 200-DOF model's compile time within a few seconds
+  -- a large model (LARGE_DOF coordinates or more): its functions in pieces
+  -- (emit_function), the seldom-run ones built without optimisation
+  -- (HD_OPTIMIZE, model.h), the file in two halves compiled at once: a
+  -- 200-DOF model compiles in about a second
   ctx.large = #model.coords >= M.LARGE_DOF
   local w = writer.new()
   emit_header(w, model, opts)
