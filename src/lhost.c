@@ -17,10 +17,15 @@
 **     a newline, their first n fields: kind "csv" as hd.csv writes a field,
 **     "dat" as gnuplot's data blocks (hd.plot); the outputs' tens of
 **     thousands of numbers are formatted here, not one string.format each
+**   host.json_numbers(list, n) -> "[v1,...,vn]": the report's chart data, a
+**     number to 7 significant digits (%.7g), anything else (a hole, a
+**     text, NaN, an infinity) null (report.lua's rule, tens of thousands
+**     of numbers)
 **   host.model_abi                               (HD_MODEL_ABI)
 **   host.build, host.version                     ("0.9.0+HASH" of the sources, "0.9.0")
 */
 #include <ctype.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -291,8 +296,38 @@ static int l_rows(lua_State *L)
   return 1;
 }
 
+/* json_numbers(list, n) -> text (see the file's comment): list[1..n]
+   read as Lua reads them (metamethods too). */
+static int l_json_numbers(lua_State *L)
+{
+  lua_Integer n = luaL_checkinteger(L, 2);
+  lua_settop(L, 2);
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  luaL_addchar(&b, '[');
+  for (lua_Integer i = 1; i <= n; i++) {
+    char num[64];
+    const char *text = "null";
+    if (lua_geti(L, 1, i) == LUA_TNUMBER) {
+      double v = lua_tonumber(L, -1);
+      if (v == v && v != HUGE_VAL && v != -HUGE_VAL) {
+        snprintf(num, sizeof num, "%.7g", v);
+        text = num;
+      }
+    }
+    lua_pop(L, 1);
+    if (i > 1)
+      luaL_addchar(&b, ',');
+    luaL_addstring(&b, text);
+  }
+  luaL_addchar(&b, ']');
+  luaL_pushresult(&b);
+  return 1;
+}
+
 static const luaL_Reg host_funcs[] = {
   {"base64", l_base64},
+  {"json_numbers", l_json_numbers},
   {"rows", l_rows},
   {"embedded", l_embedded},
   {"embedded_names", l_embedded_names},

@@ -169,6 +169,8 @@ function M.handle(spec)
   return runtime.generated(spec.model), runtime.param_vector(spec.model, spec.values)
 end
 
+-- The distance from the first road input to the last along x (m) at the
+-- parameter values (a case's passage ends when the last axle has left).
 local function wheelbase(model, values)
   local lo, hi = math.huge, -math.huge
   for _, r in ipairs(model.inputs) do
@@ -180,9 +182,13 @@ local function wheelbase(model, values)
   return hi - lo
 end
 
--- When the last axle leaves the last obstacle (s, from t = 0) at v m/s.
+M.wheelbase = wheelbase
+
+-- When the last axle leaves the last obstacle (s, from t = 0) at v m/s
+-- (spec.wheelbase, when given, is M.wheelbase(spec.model, spec.values)
+-- computed once for many cases).
 function M.passage_end(spec, croad, v)
-  return (croad:length() + wheelbase(spec.model, spec.values)) / v
+  return (croad:length() + (spec.wheelbase or wheelbase(spec.model, spec.values))) / v
 end
 
 -- Window (t_end, n_samples) for a speed in m/s.  spec: window ("thesis",
@@ -209,6 +215,14 @@ function M.output_index(model, name)
   local names = {}
   for _, o in ipairs(model.outputs) do names[#names + 1] = o.name end
   die("model %s has no output '%s' (outputs: %s)", model.name, name, table.concat(names, ", "))
+end
+
+-- The output indices of a list of output names (the thesis's metrics of
+-- a case), or an error naming the model.
+function M.metric_outputs(model, names)
+  local metrics = {}
+  for k, name in ipairs(names or {}) do metrics[k] = M.output_index(model, name) end
+  return metrics
 end
 
 -- The coefficients, over the coordinates' accelerations, of an
@@ -278,12 +292,13 @@ end
 -- the matrix engine, whose handle holds them), road (built), speed_kmh,
 -- window ("thesis" | "passage" | "fixed" with window_s), rate, settle,
 -- units ("g" | "si"), outputs (names: the thesis's metrics), channels
--- (M.channels, or nil), series (keep the samples and the state).
+-- (M.channels, or nil), series (keep the samples and the state);
+-- wheelbase and metrics (M.metric_outputs of the outputs) may be given,
+-- computed once for many cases.
 function M.case(c)
   local v = c.speed_kmh / 3.6
   local T, n = M.window(c, c.road, v)
-  local metrics = {}
-  for k, name in ipairs(c.outputs or {}) do metrics[k] = M.output_index(c.model, name) end
+  local metrics = c.metrics or M.metric_outputs(c.model, c.outputs)
   return { road = c.road, params = c.params, speed = v, t_end = T, n_samples = n, metrics = metrics,
            scale = c.units == "g" and 1 / M.GRAVITY or 1.0, channels = c.channels, series = c.series,
            keep_state = c.series, seats = c.seats }

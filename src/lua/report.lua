@@ -141,11 +141,8 @@ local function jnum(v)
   return string.format("%.7g", v)
 end
 
-local function jlist(list, n, f)
-  local out = {}
-  for i = 1, n do out[i] = f(list[i]) end
-  return "[" .. table.concat(out, ",") .. "]"
-end
+-- A list of n numbers as jnum writes each, in C (host.json_numbers).
+local function jlist(list, n) return host.json_numbers(list, n) end
 
 -- The chart's JSON; series that share their x values (a sweep's speeds)
 -- carry them once, as the figure's "x".
@@ -161,7 +158,7 @@ local function chart_json(c)
   for i, s in ipairs(c.series) do
     local n = math.max(#s.x, #s.y)
     series[i] = string.format('{"title":%s,"style":%s,%s"y":%s}', jstr(s.title), jstr(s.style or "lines"),
-      shared and "" or ('"x":' .. jlist(s.x, n, jnum) .. ","), jlist(s.y, n, jnum))
+      shared and "" or ('"x":' .. jlist(s.x, n) .. ","), jlist(s.y, n))
   end
   local function rng(r) return r and ("[" .. jnum(tonumber(r[1])) .. "," .. jnum(tonumber(r[2])) .. "]") or "null" end
   -- shaded ranges of x (figure{bands =}: the speeds where the window cuts
@@ -173,7 +170,7 @@ local function chart_json(c)
   return string.format('{"file":%s,"title":%s,"xlabel":%s,"ylabel":%s,"logx":%s,"logy":%s,"xrange":%s,"yrange":%s,"bands":[%s],%s"series":[%s]}',
     jstr(c.file), jstr(c.title), jstr(c.xlabel), jstr(c.ylabel), c.logx and "true" or "false",
     c.logy and "true" or "false", rng(c.xrange), rng(c.yrange), table.concat(bands, ","),
-    shared and x0 and ('"x":' .. jlist(x0, #x0, jnum) .. ",") or "", table.concat(series, ","))
+    shared and x0 and ('"x":' .. jlist(x0, #x0) .. ",") or "", table.concat(series, ","))
 end
 
 -- A figure of the report: the chart (where the study drew one) and the

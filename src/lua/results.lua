@@ -33,28 +33,39 @@ end
 
 -- Rows matching every field of cond, in order.  An index per set of
 -- field names is built on first use, so repeated lookups cost O(1).
+-- (The key of a row, or of cond, over the sorted field names: one value's
+-- key as it is, several joined by "\0"; up to four without a table.)
+local function key_of(t, names, n)
+  if n == 1 then return vkey(t[names[1]]) end
+  if n == 2 then return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) end
+  if n == 3 then return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) .. "\0" .. vkey(t[names[3]]) end
+  if n == 4 then
+    return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) .. "\0" .. vkey(t[names[3]]) .. "\0" .. vkey(t[names[4]])
+  end
+  local parts = {}
+  for i = 1, n do parts[i] = vkey(t[names[i]]) end
+  return table.concat(parts, "\0")
+end
+
 function Results:where(cond)
   local names = {}
   for k in pairs(cond) do names[#names + 1] = k end
-  table.sort(names)
+  local n = #names
+  if n > 1 then table.sort(names) end
   local iname = table.concat(names, "\0")
   self.indexes = self.indexes or {}
   local index = self.indexes[iname]
   if not index then
     index = {}
     for _, r in ipairs(self.rows) do
-      local parts = {}
-      for i, k in ipairs(names) do parts[i] = vkey(r[k]) end
-      local key = table.concat(parts, "\0")
+      local key = key_of(r, names, n)
       local list = index[key]
       if not list then list = {}; index[key] = list end
       list[#list + 1] = r
     end
     self.indexes[iname] = index
   end
-  local parts = {}
-  for i, k in ipairs(names) do parts[i] = vkey(cond[k]) end
-  return results(index[table.concat(parts, "\0")] or {}, self.columns, self.units)
+  return results(index[key_of(cond, names, n)] or {}, self.columns, self.units)
 end
 
 function Results:column(name)

@@ -125,9 +125,15 @@ end
 
 local vocabulary = {}
 
+-- The tracks of circular{} trains made so far, by their numbers (a study
+-- asks for the same few trains for thousands of cases; tracks are never
+-- changed after, as iso8608{}'s): at most 4096, then afresh.
+local circular_tracks, n_circular_tracks = {}, 0
+local CIRCULAR_FIELDS = set("n", "height", "gap", "gap_ratio", "tire_radius")
+
 function vocabulary.circular(t)
   local what = "circular{}"
-  check_fields(t, set("n", "height", "gap", "gap_ratio", "tire_radius"), what)
+  check_fields(t, CIRCULAR_FIELDS, what)
   local n = count(t, what)
   local r = num(t, "height", what, { positive = true })
   local R = t.tire_radius ~= nil and num(t, "tire_radius", what, { positive = true }) or nil
@@ -143,12 +149,21 @@ function vocabulary.circular(t)
     if n > 1 then die("circular{}: a train of humps needs gap (m) or gap_ratio (multiples of S_cr)") end
     S = 0
   end
-  local pieces, len, humps = train(n, 2 * r, S, function(x)
-    return { { x, x + 2 * r, ARC, x + r, 0, r, 1 } }, { c = x + r, rho = r, zc = 0 }
-  end)
-  local desc = { n = n, height = r, gap = S, tire_radius = R }
-  if R then desc.S_cr = M.critical_spacing(r, R); desc.gap_ratio = S / desc.S_cr end
-  return both(track(pieces, len, humps, desc), { kind = "circular", tire_radius = R, n = n, height = r, gap = S,
+  -- (by their bits and their subtypes: the track's description keeps them)
+  local key = string.pack("<jddd", n, r, S, R or -1) .. math.type(r) .. math.type(S) .. (R and math.type(R) or "")
+  local tr = circular_tracks[key]
+  if not tr then
+    local pieces, len, humps = train(n, 2 * r, S, function(x)
+      return { { x, x + 2 * r, ARC, x + r, 0, r, 1 } }, { c = x + r, rho = r, zc = 0 }
+    end)
+    local desc = { n = n, height = r, gap = S, tire_radius = R }
+    if R then desc.S_cr = M.critical_spacing(r, R); desc.gap_ratio = S / desc.S_cr end
+    tr = track(pieces, len, humps, desc)
+    if n_circular_tracks >= 4096 then circular_tracks, n_circular_tracks = {}, 0 end
+    circular_tracks[key], n_circular_tracks = tr, n_circular_tracks + 1
+  end
+  local desc = tr.thesis
+  return both(tr, { kind = "circular", tire_radius = R, n = n, height = r, gap = S,
     S_cr = desc.S_cr, gap_ratio = desc.gap_ratio })
 end
 

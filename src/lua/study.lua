@@ -228,7 +228,24 @@ local function model_info(model)
     if el.law and el.law.kind == "contact" then contacts[#contacts + 1] = el.name end
   end
   return { model = model, default_outputs = outs, labels = labels, source_hash = host.hash(model.source_text or ""),
-           contacts = contacts }
+           contacts = contacts, metric_lists = {} }
+end
+
+-- The output indices of the names outs (cases.metric_outputs), kept in
+-- the model's info by the list (a list given again, with the same names,
+-- is not looked up again).
+local function metric_list(mi, outs)
+  local e = mi.metric_lists[outs]
+  if e and #e.names == #outs then
+    local same = true
+    for k = 1, #outs do
+      if e.names[k] ~= outs[k] then same = false; break end
+    end
+    if same then return e.list end
+  end
+  local list = cases_mod.metric_outputs(mi.model, outs)
+  mi.metric_lists[outs] = { names = table.move(outs, 1, #outs, 1, {}), list = list }
+  return list
 end
 
 -- The computed metrics of the catalogue by source (no classes).
@@ -466,11 +483,13 @@ function M.run_cases(ctx, spec)
     for k, v in pairs(c) do row[k] = v end
     row.speed_kmh = kmh
     rows[i] = row
+    if wkind == "passage" and not pset.wheelbase then pset.wheelbase = cases_mod.wheelbase(model, values) end
     local case = cases_mod.case {
       -- the matrix engine's handle holds its parameters already
       model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
       window = wkind, window_s = window_s, rate = rate, settle = settle,
       units = units, outputs = outs, channels = chans, seats = seats,
+      wheelbase = pset.wheelbase, metrics = metric_list(mi, outs),
     }
     table.insert(g.cases, case)
     local T, n = case.t_end, case.n_samples

@@ -59,4 +59,25 @@ end
 T.eq(host.rows({}, 3, "csv"), "", "no rows: no text")
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
 T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
+
+-- host.json_numbers: the report's chart data (report.lua's jnum rule,
+-- written in Lua before it), on every kind of value, holes and a list
+-- read through __index
+local function jnum(v)
+  if type(v) ~= "number" or v ~= v or v == math.huge or v == -math.huge then return "null" end
+  return string.format("%.7g", v)
+end
+local function jlist(list, n)
+  local out = {}
+  for i = 1, n do out[i] = jnum(list[i]) end
+  return "[" .. table.concat(out, ",") .. "]"
+end
+local list = {}
+for i = 1, 500 do if rand(6) > 1 then list[i] = values[rand(#values)] end end
+for i = 1, 200 do list[#list + 1] = (rand(2000) - 1000) * 10 ^ (rand(40) - 20) / 7 end
+for _, n in ipairs({ 0, 1, 2, 17, #list, #list + 3 }) do
+  T.eq(host.json_numbers(list, n), jlist(list, n), string.format("JSON numbers of %d values as report.lua's rule writes them", n))
+end
+local proxy = setmetatable({}, { __index = function(_, i) return i % 3 == 0 and "x" or i / 8 end })
+T.eq(host.json_numbers(proxy, 9), jlist(proxy, 9), "JSON numbers read through __index as Lua reads them")
 return T.done()
