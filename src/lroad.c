@@ -16,6 +16,11 @@
 **       inputs, one profile per input (a road varying across the lane).
 **       The road is then aligned (hd_road_align): s = 0 where the first
 **       wheel input leaves zero.
+**   sim.road_start{...}          -> road: the same, its tracks built on a thread
+**                                   of their own (include/humpdyn/roadbuild.h),
+**                                   waited for when the road is first used (a
+**                                   refusal is raised then)
+**   road:ready()                 -> whether using the road would wait for its build
 **   sim.profile(TRACK)           -> pieces, envelope_error, slope pieces ({}: none)
 **                                   (one track's profile, not aligned), soft
 **   road:pieces(track)           -> list of pieces (track 1 right, 2 left)
@@ -54,23 +59,21 @@
 #include <lua.h>
 
 #include "humpdyn/envelope.h"
+#include "humpdyn/roadbuild.h"
 #include "humpdyn/sim.h"
 #include "humpdyn/tandem.h"
 #include "humpdyn/tir.h"
 #include "lsim.h"
 
 #define PROFILE_MT "hd.profile" /* a profile being built */
+#define JOB_MT "hd.track_job"    /* a track's job being built (sim.profile) */
 
-hd_road *hd_lsim_road(lua_State *L, int idx)
-{
-  return luaL_checkudata(L, idx, HD_ROAD_MT);
-}
-
-static int road_gc(lua_State *L)
-{
-  hd_road_free(hd_lsim_road(L, 1));
-  return 0;
-}
+/* A road userdata: the road, and its build until it has finished and been
+   checked (sim.road_start's, in the background). */
+typedef struct lroad {
+  hd_road road; /* first: the userdata is the road to the binding's other files */
+  hd_road_build *build;
+} lroad;
 
 static int profile_gc(lua_State *L)
 {
@@ -160,28 +163,6 @@ static void thesis_track(lua_State *L, int idx, hd_profile *pr)
     luaL_error(L, "bad circular hump train (n = %d, height %f, tyre radius %f, gap %f)", n, r, R, S);
 }
 
-/* The envelope of a surface for a tyre of radius R; *err its error bound. */
-static void envelope_track(lua_State *L, int idx, hd_profile *pr, double *err)
-{
-  double R = field_number(L, idx, "envelope", "R");
-  lua_getfield(L, idx, "tol");
-  double tol = luaL_optnumber(L, -1, 1e-9);
-  lua_pop(L, 1);
-  hd_profile *surf = push_profile_box(L);
-  lua_getfield(L, idx, "pieces");
-  luaL_checktype(L, -1, LUA_TTABLE);
-  profile_from_list(L, lua_gettop(L), surf);
-  lua_pop(L, 1);
-  hd_status st = hd_envelope_build(surf, R, tol, pr, err);
-  if (st == HD_EDISCONT)
-    luaL_error(L, "envelope: the road drops by more than the tyre radius %f m somewhere, so the tyre leaves it and its envelope is not continuous (use --input point, or a larger tyre)", R);
-  if (st == HD_EMAXITER)
-    luaL_error(L, "envelope: the tyre envelope of this profile does not converge to %f m (kinks closer together than that, at tyre radius %f m?)", tol, R);
-  if (st != HD_OK)
-    luaL_error(L, "envelope: out of memory or tyre radius %f not positive", R);
-  lua_pop(L, 1); /* the surface */
-}
-
 /* The cam {a=, b=, c=, ls=, n=} at idx. */
 static hd_cam read_cam(lua_State *L, int idx)
 {
@@ -196,16 +177,22 @@ static hd_cam read_cam(lua_State *L, int idx)
   return cam;
 }
 
-/* The surface of an enveloping input (field pieces of idx) in a box on
-   the stack. */
-static hd_profile *surface_box(lua_State *L, int idx)
+/* The surface of an enveloping input (field pieces of idx) into the job. */
+static void read_surface(lua_State *L, int idx, hd_track_job *job)
 {
-  hd_profile *surf = push_profile_box(L);
   lua_getfield(L, idx, "pieces");
   luaL_checktype(L, -1, LUA_TTABLE);
-  profile_from_list(L, lua_gettop(L), surf);
+  profile_from_list(L, lua_gettop(L), &job->surface);
   lua_pop(L, 1);
-  return surf;
+}
+
+/* The field tol of idx (default 1e-9). */
+static double read_tol(lua_State *L, int idx)
+{
+  lua_getfield(L, idx, "tol");
+  double tol = luaL_optnumber(L, -1, 1e-9);
+  lua_pop(L, 1);
+  return tol;
 }
 
 /* The refusals of the enveloping builders, naming the tyre parameter. */
@@ -220,109 +207,213 @@ static void enveloping_error(lua_State *L, const char *what, hd_status st, doubl
   luaL_error(L, "%s: %s", what, hd_strerror(st));
 }
 
-/* The tandem's effective height into pr and its effective slope into sl. */
-static void tandem_track(lua_State *L, int idx, hd_profile *pr, hd_profile *sl, double *err)
+/* The refusal of a job that failed (hd_track_job_run), as an error. */
+static void job_error(lua_State *L, const hd_track_job *job)
 {
-  hd_cam cam = read_cam(L, idx);
-  const char *bad = hd_cam_check(&cam, HUGE_VAL);
-  if (bad != NULL)
-    luaL_error(L, "tandem: tyre parameter %s out of range (a_e %f, b_e %f, c_e %f, l_s %f m, %d cams)", bad, cam.a,
-               cam.b, cam.c, cam.ls, cam.n);
-  lua_getfield(L, idx, "tol");
-  double tol = luaL_optnumber(L, -1, 1e-9);
-  lua_pop(L, 1);
-  hd_profile *surf = surface_box(L, idx);
-  hd_status st = hd_tandem_build(surf, &cam, tol, pr, sl, err);
-  if (st != HD_OK)
-    enveloping_error(L, "tandem", st, tol, cam.b);
-  lua_pop(L, 1);
+  hd_status st = job->status;
+  switch (job->kind) {
+  case HD_TRACK_ENVELOPE:
+    if (st == HD_EDISCONT)
+      luaL_error(L, "envelope: the road drops by more than the tyre radius %f m somewhere, so the tyre leaves it and its envelope is not continuous (use --input point, or a larger tyre)", job->size);
+    if (st == HD_EMAXITER)
+      luaL_error(L, "envelope: the tyre envelope of this profile does not converge to %f m (kinks closer together than that, at tyre radius %f m?)", job->tol, job->size);
+    luaL_error(L, "envelope: out of memory or tyre radius %f not positive", job->size);
+    break;
+  case HD_TRACK_TANDEM:
+    enveloping_error(L, "tandem", st, job->tol, job->cam.b);
+    break;
+  case HD_TRACK_FOOTPRINT:
+    enveloping_error(L, "footprint", st, job->tol, job->size);
+    break;
+  default:
+    luaL_error(L, "out of memory");
+  }
 }
 
-/* A footprint TRACK: the surface averaged over the contact length L into
-   pr (hd_footprint_build), its fit error in *err; refusals name L. */
-static void footprint_track(lua_State *L, int idx, hd_profile *pr, double *err)
+/* Build the job now; a refusal is raised. */
+static void run_job(lua_State *L, hd_track_job *job)
 {
-  double len = field_number(L, idx, "footprint", "L");
-  lua_getfield(L, idx, "tol");
-  double tol = luaL_optnumber(L, -1, 1e-9);
-  lua_pop(L, 1);
-  if (!(len > 0.0) || !isfinite(len))
-    luaL_error(L, "footprint: tyre parameter contact_length %f m must be positive", len);
-  hd_profile *surf = surface_box(L, idx);
-  hd_status st = hd_footprint_build(surf, len, tol, pr, err);
-  if (st != HD_OK)
-    enveloping_error(L, "footprint", st, tol, len);
-  lua_pop(L, 1);
+  if (hd_track_job_run(job) != HD_OK)
+    job_error(L, job);
 }
 
-/* One track from its description at idx (nil: no pieces) into pr, and
-   its effective slope into sl (left empty: the slope is d(pr)/ds). */
-static void build_track(lua_State *L, int idx, hd_profile *pr, hd_profile *sl, double *err)
+/* What one track is built from, its description at idx (nil: no pieces)
+   read into the job: a profile given (pieces, with any slope pieces; the
+   thesis's input) is built into its profiles here, an enveloping input
+   (envelope, tandem, footprint) keeps its surface and parameters for
+   hd_track_job_run; shift = d moves either. */
+static void read_track(lua_State *L, int idx, hd_track_job *job)
 {
   if (lua_isnil(L, idx))
     return;
   luaL_checktype(L, idx, LUA_TTABLE);
   if (lua_getfield(L, idx, "thesis") == LUA_TTABLE)
-    thesis_track(L, lua_gettop(L), pr);
-  else if (lua_getfield(L, idx, "envelope") == LUA_TTABLE)
-    envelope_track(L, lua_gettop(L), pr, err);
-  else if (lua_getfield(L, idx, "tandem") == LUA_TTABLE)
-    tandem_track(L, lua_gettop(L), pr, sl, err);
-  else if (lua_getfield(L, idx, "footprint") == LUA_TTABLE)
-    footprint_track(L, lua_gettop(L), pr, err);
-  else if (lua_getfield(L, idx, "pieces") == LUA_TTABLE) {
-    profile_from_list(L, lua_gettop(L), pr);
+    thesis_track(L, lua_gettop(L), job->height);
+  else if (lua_getfield(L, idx, "envelope") == LUA_TTABLE) {
+    int e = lua_gettop(L);
+    job->kind = HD_TRACK_ENVELOPE;
+    job->size = field_number(L, e, "envelope", "R");
+    job->tol = read_tol(L, e);
+    read_surface(L, e, job);
+  } else if (lua_getfield(L, idx, "tandem") == LUA_TTABLE) {
+    int e = lua_gettop(L);
+    hd_cam cam = read_cam(L, e);
+    const char *bad = hd_cam_check(&cam, HUGE_VAL);
+    if (bad != NULL)
+      luaL_error(L, "tandem: tyre parameter %s out of range (a_e %f, b_e %f, c_e %f, l_s %f m, %d cams)", bad, cam.a,
+                 cam.b, cam.c, cam.ls, cam.n);
+    job->kind = HD_TRACK_TANDEM;
+    job->cam = cam;
+    job->tol = read_tol(L, e);
+    read_surface(L, e, job);
+  } else if (lua_getfield(L, idx, "footprint") == LUA_TTABLE) {
+    int e = lua_gettop(L);
+    double len = field_number(L, e, "footprint", "L");
+    double tol = read_tol(L, e);
+    if (!(len > 0.0) || !isfinite(len))
+      luaL_error(L, "footprint: tyre parameter contact_length %f m must be positive", len);
+    job->kind = HD_TRACK_FOOTPRINT;
+    job->size = len;
+    job->tol = tol;
+    read_surface(L, e, job);
+  } else if (lua_getfield(L, idx, "pieces") == LUA_TTABLE) {
+    profile_from_list(L, lua_gettop(L), job->height);
     if (lua_getfield(L, idx, "slope_pieces") == LUA_TTABLE)
-      profile_from_list(L, lua_gettop(L), sl);
+      profile_from_list(L, lua_gettop(L), job->slope);
     lua_getfield(L, idx, "soft");
     if (lua_toboolean(L, -1))
-      pr->soft = sl->soft = 1;
+      job->height->soft = job->slope->soft = 1;
   } else
     luaL_error(L, "road: a track needs pieces, thesis, envelope, tandem or footprint");
   lua_settop(L, idx);
   lua_getfield(L, idx, "shift");
-  double d = luaL_optnumber(L, -1, 0.0);
+  job->shift = luaL_optnumber(L, -1, 0.0);
   lua_pop(L, 1);
-  if (d != 0.0) {
-    hd_profile_shift(pr, d);
-    hd_profile_shift(sl, d);
-  }
 }
 
-/* dst (empty) gets src's pieces. */
-static hd_status copy_profile(const hd_profile *src, hd_profile *dst)
+/* A road being built: the jobs (and their surfaces) freed. */
+static void build_free(hd_road_build *b)
 {
-  dst->soft = src->soft;
-  for (size_t k = 0; k < src->n; k++)
-    if (hd_profile_push(dst, &src->pieces[k]) != HD_OK)
-      return HD_ENOMEM;
-  return HD_OK;
+  for (size_t j = 0; b->jobs != NULL && j < b->n_jobs; j++)
+    hd_track_job_free(&b->jobs[j]);
+  free(b->jobs);
+  free(b);
 }
 
-/* inputs = {TRACK, ...} at idx into r's per-input profiles; each is
-   counted by n_inputs before it is built, so the road's __gc frees what a
-   Lua error leaves half-built. */
-static void read_inputs(lua_State *L, int idx, hd_road *r, double *err)
+/* A failed background build raises its refusal (each time the road is
+   used); a finished one is freed. */
+static void finish(lua_State *L, lroad *lr)
 {
-  size_t n = lua_rawlen(L, idx);
-  if (n == 0)
+  hd_road_build *b = lr->build;
+  if (b == NULL)
     return;
-  r->inputs = calloc(n, sizeof *r->inputs);
-  r->input_slopes = calloc(n, sizeof *r->input_slopes);
-  if (r->inputs == NULL || r->input_slopes == NULL)
+  if (hd_road_build_wait(b) != HD_OK)
+    job_error(L, &b->jobs[b->failed]);
+  build_free(b);
+  lr->build = NULL;
+}
+
+hd_road *hd_lsim_road(lua_State *L, int idx)
+{
+  lroad *lr = luaL_checkudata(L, idx, HD_ROAD_MT);
+  finish(L, lr);
+  return &lr->road;
+}
+
+hd_road *hd_lsim_road_test(lua_State *L, int idx)
+{
+  lroad *lr = luaL_testudata(L, idx, HD_ROAD_MT);
+  if (lr == NULL)
+    return NULL;
+  finish(L, lr);
+  return &lr->road;
+}
+
+static int road_gc(lua_State *L)
+{
+  lroad *lr = luaL_checkudata(L, 1, HD_ROAD_MT);
+  if (lr->build != NULL) { /* a build in the background ends first */
+    hd_road_build_wait(lr->build);
+    build_free(lr->build);
+    lr->build = NULL;
+  }
+  hd_road_free(&lr->road);
+  return 0;
+}
+
+/* A new road (on the stack) with its build's jobs read from the table at
+   1: the left track (the road's track 1), the right (track 0: a copy of
+   the left when both are one description) and the per-input profiles;
+   now: each built as soon as it is read (sim.road), else left to
+   hd_road_build_run.  Every job and profile is owned by the road before
+   anything can fail, so its __gc frees what an error leaves. */
+static lroad *read_road(lua_State *L, int now)
+{
+  lroad *lr = lua_newuserdatauv(L, sizeof *lr, 0);
+  hd_road_init(&lr->road);
+  lr->build = NULL;
+  luaL_setmetatable(L, HD_ROAD_MT);
+  hd_road *r = &lr->road;
+  size_t n_in = 0;
+  if (lua_getfield(L, 1, "inputs") == LUA_TTABLE)
+    n_in = lua_rawlen(L, -1);
+  lua_pop(L, 1);
+  hd_road_build *b = calloc(1, sizeof *b);
+  if (b == NULL)
     luaL_error(L, "out of memory");
-  for (size_t j = 0; j < n; j++) {
-    double e = 0.0;
+  lr->build = b;
+  b->road = r;
+  b->jobs = calloc(2 + n_in, sizeof *b->jobs);
+  if (n_in > 0) {
+    r->inputs = calloc(n_in, sizeof *r->inputs);
+    r->input_slopes = calloc(n_in, sizeof *r->input_slopes);
+  }
+  if (b->jobs == NULL || (n_in > 0 && (r->inputs == NULL || r->input_slopes == NULL)))
+    luaL_error(L, "out of memory");
+  for (size_t j = 0; j < n_in; j++) {
     hd_profile_init(&r->inputs[j]);
     hd_profile_init(&r->input_slopes[j]);
-    r->n_inputs = j + 1;
-    lua_rawgeti(L, idx, (lua_Integer)j + 1);
-    if (lua_isnil(L, -1))
-      luaL_error(L, "road: inputs[%d] is missing (give {pieces = {}} for a flat one)", (int)j + 1);
-    build_track(L, lua_gettop(L), &r->inputs[j], &r->input_slopes[j], &e);
-    lua_pop(L, 1);
-    *err = fmax(*err, e);
   }
+  r->n_inputs = n_in;
+  hd_track_job_init(&b->jobs[0], &r->track[1], &r->slope[1]);
+  hd_track_job_init(&b->jobs[1], &r->track[0], &r->slope[0]);
+  for (size_t j = 0; j < n_in; j++)
+    hd_track_job_init(&b->jobs[2 + j], &r->inputs[j], &r->input_slopes[j]);
+  b->n_jobs = 2 + n_in;
+  int top = lua_gettop(L);
+  lua_getfield(L, 1, "left");
+  lua_getfield(L, 1, "right");
+  int same = !lua_isnil(L, -1) && lua_rawequal(L, -1, -2); /* one description for both: built once */
+  lua_pop(L, 1);
+  read_track(L, lua_gettop(L), &b->jobs[0]);
+  if (now)
+    run_job(L, &b->jobs[0]);
+  lua_settop(L, top);
+  if (same) {
+    b->jobs[1].kind = HD_TRACK_COPY;
+    b->jobs[1].copy_of = &b->jobs[0];
+  } else {
+    lua_getfield(L, 1, "right");
+    read_track(L, lua_gettop(L), &b->jobs[1]);
+    lua_settop(L, top);
+  }
+  if (now)
+    run_job(L, &b->jobs[1]);
+  if (n_in > 0) {
+    lua_getfield(L, 1, "inputs");
+    int in = lua_gettop(L);
+    for (size_t j = 0; j < n_in; j++) {
+      lua_rawgeti(L, in, (lua_Integer)j + 1);
+      if (lua_isnil(L, -1))
+        luaL_error(L, "road: inputs[%d] is missing (give {pieces = {}} for a flat one)", (int)j + 1);
+      read_track(L, lua_gettop(L), &b->jobs[2 + j]);
+      if (now)
+        run_job(L, &b->jobs[2 + j]);
+      lua_settop(L, in);
+    }
+    lua_settop(L, top);
+  }
+  return lr;
 }
 
 /* sim.road{right =, left = [, inputs =]}: the two tracks (and any
@@ -330,64 +421,73 @@ static void read_inputs(lua_State *L, int idx, hd_road *r, double *err)
    slope profiles, aligned; a track given twice is built once. */
 static int l_road(lua_State *L)
 {
-  static const char *const sides[2] = {"right", "left"};
   luaL_checktype(L, 1, LUA_TTABLE);
-  double err[2] = {0.0, 0.0};
-  hd_profile *pr[2], *sl[2];
-  lua_getfield(L, 1, "left");
-  lua_getfield(L, 1, "right");
-  int same = !lua_isnil(L, -1) && lua_rawequal(L, -1, -2); /* one description for both: built once */
-  lua_pop(L, 2);
-  for (int k = 1; k >= 0; k--) { /* the left first; built in boxes: an error cannot leak them */
-    pr[k] = push_profile_box(L);
-    sl[k] = push_profile_box(L);
-    if (k == 0 && same) {
-      if (copy_profile(pr[1], pr[0]) != HD_OK || copy_profile(sl[1], sl[0]) != HD_OK)
-        luaL_error(L, "out of memory");
-      err[0] = err[1];
-      continue;
-    }
-    lua_getfield(L, 1, sides[k]);
-    build_track(L, lua_gettop(L), pr[k], sl[k], &err[k]);
-    lua_pop(L, 1);
-  }
-  hd_road *r = lua_newuserdatauv(L, sizeof *r, 0);
-  hd_road_init(r);
-  luaL_setmetatable(L, HD_ROAD_MT);
-  for (int k = 0; k < 2; k++) { /* the road takes the pieces over */
-    r->track[k] = *pr[k];
-    hd_profile_init(pr[k]);
-    r->slope[k] = *sl[k];
-    hd_profile_init(sl[k]);
-  }
-  double in_err = 0.0;
-  if (lua_getfield(L, 1, "inputs") == LUA_TTABLE)
-    read_inputs(L, lua_gettop(L), r, &in_err);
-  lua_pop(L, 1);
-  double origin = hd_road_align(r);
+  lroad *lr = read_road(L, 1);
+  hd_road_build *b = lr->build;
+  double err = 0.0;
+  for (size_t j = 0; j < b->n_jobs; j++)
+    err = fmax(err, b->jobs[j].err);
+  double origin = hd_road_align(&lr->road);
+  build_free(b);
+  lr->build = NULL;
   lua_createtable(L, 0, 3);
   lua_pushnumber(L, origin);
   lua_setfield(L, -2, "origin");
-  lua_pushnumber(L, hd_road_length(r));
+  lua_pushnumber(L, hd_road_length(&lr->road));
   lua_setfield(L, -2, "length");
-  lua_pushnumber(L, fmax(fmax(err[0], err[1]), in_err));
+  lua_pushnumber(L, err);
   lua_setfield(L, -2, "envelope_error");
   return 2;
+}
+
+/* sim.road_start{...}: the same road, its tracks built on a thread of
+   their own (roadbuild.h); the road is waited for when it is first used
+   (road:ready() says whether it would wait), and a refusal is raised
+   then. */
+static int l_road_start(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lroad *lr = read_road(L, 0);
+  hd_road_build_start(lr->build);
+  return 1;
+}
+
+static int road_ready(lua_State *L)
+{
+  lroad *lr = luaL_checkudata(L, 1, HD_ROAD_MT);
+  lua_pushboolean(L, lr->build == NULL || hd_road_build_done(lr->build));
+  return 1;
+}
+
+/* A job on the stack, owned by a userdata (sim.profile's). */
+static hd_track_job *push_job_box(lua_State *L, hd_profile *height, hd_profile *slope)
+{
+  hd_track_job *job = lua_newuserdatauv(L, sizeof *job, 0);
+  hd_track_job_init(job, height, slope);
+  luaL_setmetatable(L, JOB_MT);
+  return job;
+}
+
+static int job_gc(lua_State *L)
+{
+  hd_track_job_free(luaL_checkudata(L, 1, JOB_MT));
+  return 0;
 }
 
 /* sim.profile(TRACK): one track's profile as pieces (where its
    description puts them: not aligned) and its envelope error bound. */
 static int l_profile(lua_State *L)
 {
-  double err = 0.0;
   hd_profile *pr = push_profile_box(L);
   hd_profile *sl = push_profile_box(L);
-  /* the track again above the boxes: build_track sets the top to its
-     index, which would drop them (and let the collector free pr and sl) */
+  hd_track_job *job = push_job_box(L, pr, sl);
+  /* the track again above the boxes: read_track sets the top to its
+     index, which would drop them (and let the collector free them) */
   lua_pushvalue(L, 1);
-  build_track(L, lua_gettop(L), pr, sl, &err);
+  read_track(L, lua_gettop(L), job);
+  run_job(L, job);
   push_pieces(L, pr);
-  lua_pushnumber(L, err);
+  lua_pushnumber(L, job->err);
   push_pieces(L, sl);
   lua_pushboolean(L, pr->soft);
   return 4;
@@ -641,11 +741,13 @@ static const luaL_Reg road_methods[] = {
   {"count", road_count},
   {"inputs", road_inputs},
   {"input_pieces", road_input_pieces},
+  {"ready", road_ready},
   {NULL, NULL},
 };
 
 static const luaL_Reg road_funcs[] = {
   {"road", l_road},
+  {"road_start", l_road_start},
   {"profile", l_profile},
   {"dilation_at", l_dilation_at},
   {"tandem_at", l_tandem_at},
@@ -663,5 +765,6 @@ void hd_lsim_open_roads(lua_State *L)
 {
   hd_lsim_metatable(L, HD_ROAD_MT, road_methods, road_gc);
   hd_lsim_metatable(L, PROFILE_MT, NULL, profile_gc);
+  hd_lsim_metatable(L, JOB_MT, NULL, job_gc);
   luaL_setfuncs(L, road_funcs, 0);
 }

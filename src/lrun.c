@@ -26,8 +26,11 @@
 **   run (the first k, in order) and the signal number is returned as a
 **   second value.  A case that fails is a result with its status and
 **   message, never a missing one.
+**   counters = false leaves the solver's counters (n_rhs, ...) out of the
+**   results (a study's records keep status, message, cpu_s and metrics).
 **   sim.start{...same...} -> run: the same cases in the background (the
-**   caller goes on in Lua); run:wait() -> what sim.run returns.
+**   caller goes on in Lua); run:wait() -> what sim.run returns;
+**   run:done() -> whether the run has finished (wait will not block).
 **   sim.catch_interrupts(on), sim.interrupted() -> signal | nil: hold
 **   SIGINT/SIGTERM as a stop request for a whole study.
 **
@@ -140,6 +143,8 @@ typedef struct run_ctx {
      to be joined, and what the pool returned */
   pthread_t thread;
   int in_flight, caught, taken;
+  atomic_int finished; /* the background pool has returned */
+  int counters;        /* results carry the solver's counters */
   size_t n_run;
 } run_ctx;
 
@@ -160,7 +165,9 @@ static void pool(run_ctx *ctx)
 
 static void *background(void *arg)
 {
-  pool(arg);
+  run_ctx *ctx = arg;
+  pool(ctx);
+  atomic_store(&ctx->finished, 1);
   return NULL;
 }
 
@@ -387,7 +394,7 @@ static void read_case(lua_State *L, int t, run_ctx *ctx, size_t i)
   rc->spec.type = ctx->type;
   rc->spec.solver = ctx->solver;
   lua_getfield(L, t, "road");
-  rc->spec.road = luaL_testudata(L, -1, HD_ROAD_MT);
+  rc->spec.road = hd_lsim_road_test(L, -1);
   if (rc->spec.road == NULL)
     luaL_error(L, "case %d: road must be a road (hd.sim.road)", (int)i + 1);
   if (rc->spec.road->n_inputs != 0 && rc->spec.road->n_inputs != (size_t)ctx->type->n_input)
@@ -498,17 +505,19 @@ static void push_series(lua_State *L, const run_ctx *ctx, const run_case *rc)
 static void push_result(lua_State *L, const run_ctx *ctx, const run_case *rc)
 {
   const hd_case_result *res = &rc->res;
-  lua_createtable(L, 0, 14);
+  lua_createtable(L, 0, ctx->counters ? 14 : 7);
   set_int(L, "status", res->status);
   lua_pushstring(L, res->message);
   lua_setfield(L, -2, "message");
-  set_int(L, "n_rhs", res->sim.n_rhs);
-  set_int(L, "n_jac", res->sim.n_jac);
-  set_int(L, "n_accel", res->sim.n_accel);
-  set_int(L, "n_steps", res->sim.n_steps);
-  set_int(L, "n_rejected", res->sim.n_rejected);
-  set_int(L, "n_segments", res->sim.n_segments);
-  set_int(L, "n_events", res->sim.n_events);
+  if (ctx->counters) {
+    set_int(L, "n_rhs", res->sim.n_rhs);
+    set_int(L, "n_jac", res->sim.n_jac);
+    set_int(L, "n_accel", res->sim.n_accel);
+    set_int(L, "n_steps", res->sim.n_steps);
+    set_int(L, "n_rejected", res->sim.n_rejected);
+    set_int(L, "n_segments", res->sim.n_segments);
+    set_int(L, "n_events", res->sim.n_events);
+  }
   lua_pushnumber(L, res->cpu_s);
   lua_setfield(L, -2, "cpu_s");
   if (res->status != HD_OK)
@@ -531,12 +540,16 @@ static run_ctx *prepare(lua_State *L, int *threads)
 {
   run_ctx *ctx = lua_newuserdatauv(L, sizeof *ctx, 1);
   memset(ctx, 0, sizeof *ctx);
+  atomic_init(&ctx->finished, 0);
   luaL_setmetatable(L, RUN_MT);
   lua_getfield(L, 1, "model");
   ctx->type = hd_lsim_model(L, -1);
   lua_pop(L, 1);
   lua_getfield(L, 1, "solver");
   read_solver(L, lua_gettop(L), &ctx->solver);
+  lua_pop(L, 1);
+  lua_getfield(L, 1, "counters");
+  ctx->counters = lua_isnil(L, -1) || lua_toboolean(L, -1);
   lua_pop(L, 1);
   *threads = opt_int(L, 1, "threads", 1);
   if (*threads <= 0)
@@ -617,6 +630,14 @@ static int l_start(lua_State *L)
   return 1;
 }
 
+/* run:done(): has the run finished (a run not in the background has)? */
+static int l_done(lua_State *L)
+{
+  run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
+  lua_pushboolean(L, !ctx->in_flight || atomic_load(&ctx->finished));
+  return 1;
+}
+
 static int l_wait(lua_State *L)
 {
   run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
@@ -650,6 +671,7 @@ static int l_interrupted(lua_State *L)
 
 static const luaL_Reg run_methods[] = {
   {"wait", l_wait},
+  {"done", l_done},
   {NULL, NULL},
 };
 

@@ -30,8 +30,11 @@ const hd_model_type *hd_lsim_model(lua_State *L, int idx);
    bench's hand-written model). */
 void hd_lsim_push_model(lua_State *L, const hd_model_type *t);
 
-/* The road at idx (an error if it is none). */
+/* The road at idx (an error if it is none), its build in the background
+   (sim.road_start) waited for: a build that failed raises its refusal. */
 hd_road *hd_lsim_road(lua_State *L, int idx);
+/* The same, NULL when the value at idx is no road. */
+hd_road *hd_lsim_road_test(lua_State *L, int idx);
 
 /* `bytes` of scratch memory owned by a new userdata on the stack
    (at least one byte; a memory error is a Lua error). */

@@ -169,7 +169,7 @@ local function run_batch(ctx, fns)
       local key = mkey .. "\0" .. journal.literal(q.args.solver or {})
       local g = groups[key]
       if not g then
-        g = { model = q.args.model, solver = q.args.solver, cases = {}, parts = {} }
+        g = { model = q.args.model, solver = q.args.solver, counters = q.args.counters, cases = {}, parts = {} }
         groups[key] = g
         order[#order + 1] = g
       end
@@ -178,7 +178,7 @@ local function run_batch(ctx, fns)
     end
     for _, g in ipairs(order) do
       local res, sig = sim.run { model = g.model, cases = g.cases, solver = g.solver, threads = ctx.threads,
-                                 progress = ctx.progress and #g.cases >= 64 }
+                                 progress = ctx.progress and #g.cases >= 64, counters = g.counters }
       for _, part in ipairs(g.parts) do
         resume[part.i] = { table.move(res, part.from, part.from + part.count - 1, 1, {}), sig, n = 2 }
       end

@@ -970,7 +970,9 @@ end
 -- lane, opts.input_y (the model's inputs' lateral positions,
 -- M.input_lateral) and opts.tire_width build it for those inputs.
 -- Returns the road (s = 0 where the first wheel input leaves 0) and info
--- {origin (the front wheel's x then), length, envelope_error}.
+-- {origin (the front wheel's x then), length, envelope_error};
+-- opts.background: the road alone, built on a thread of its own (a road
+-- across lanes is built here all the same).
 function M.build(desc, input, opts)
   opts = opts or {}
   input = input or "thesis"
@@ -979,6 +981,9 @@ function M.build(desc, input, opts)
   local left = input_track(desc.left, input, R, opts.tyre)
   -- the same track on both sides: one description, which sim.road builds once
   local right = desc.right == desc.left and left or input_track(desc.right, input, R, opts.tyre)
+  -- opts.background: built on a thread of its own, the road only
+  -- (sim.road_start: waited for when first used)
+  if opts.background then return sim.road_start { left = left, right = right } end
   return sim.road { left = left, right = right }
 end
 

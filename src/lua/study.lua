@@ -339,6 +339,22 @@ for _, k in ipairs({ "model", "vary", "list", "set", "road", "input", "tire_radi
 end
 
 -- Run a cases{} specification; returns Results.
+--
+-- The cases are set up in order (the study's functions of the case are
+-- called case by case, as they come) and run on the pool in chunks as soon
+-- as a chunk's cases are set up: the workers integrate while the rest are
+-- set up, and a chunk's results are read, journalled and put in their rows
+-- while the next chunks run.  A case waits for its road only when the
+-- road is built in the background (an enveloping tyre's: road.build's
+-- background) and is then set up in turn.  A sharded run sets every case
+-- up first (the shards are assigned by the cases' costs) and then runs
+-- the groups one after the other.
+
+-- The first chunks of a group are small (the workers start early), then
+-- they double up to M.CHUNK.
+local FIRST_CHUNK = 64
+-- Chunks in flight at once: one integrating while the next starts.
+local IN_FLIGHT = 2
 
 function M.run_cases(ctx, spec)
   if type(spec) ~= "table" then die("cases{...} takes a table") end
@@ -351,8 +367,7 @@ function M.run_cases(ctx, spec)
   local groups, order = {}, {}
   -- built roads are kept for the study's later cases{} blocks too (the
   -- corrected figures share roads: an enveloping tyre's road takes tens of
-  -- ms to build, on the thread that feeds the workers); at most
-  -- ROADS_KEPT of them, then the cache starts afresh
+  -- ms to build); at most ROADS_KEPT of them, then the cache starts afresh
   if not ctx.roads or ctx.roads.n > ROADS_KEPT then ctx.roads = { n = 0, by = {}, pieces = {} } end
   local roads, road_pieces = ctx.roads.by, ctx.roads.pieces
   local params_by = {}
@@ -360,230 +375,337 @@ function M.run_cases(ctx, spec)
   local rows = {}
   local solver = cases_mod.solver(spec.solver, "cases{}")
   local solver_text = journal.literal(solver)
-  for i, c in ipairs(list) do
-    local mname = value_of(spec.model, c, "full_car_8dof")
-    local mi = models_by[mname]
-    if not mi then
-      mi = model_info(models.load(ctx.model_path and ctx.model_path(mname) or mname))
-      models_by[mname] = mi
-    end
-    local model = mi.model
-    local overrides = value_of(spec.set, c, {}) or {}
-    if type(overrides) ~= "table" then die("cases{}: set must be a table of parameter values (or a function of the case returning one)") end
-    -- the parameter values and their vector, once per model and set of
-    -- overrides (most cases share them)
-    local pkey = mname .. "\0" .. overrides_key(overrides)
-    local pset = params_by[pkey]
-    if not pset then
-      local ok, values = pcall(models.gen(model).derive.values, model, overrides, "cases{} set")
-      if not ok then die("%s", values) end
-      pset = { values = values, pv = runtime.param_vector(model, values), chans = {} }
-      params_by[pkey] = pset
-    end
-    local values, pv = pset.values, pset.pv
-    local desc = value_of(spec.road, c)
-    if desc == nil then die("cases{}: road is required (a road, or a function of the case returning one)") end
-    local input = value_of(spec.input, c, "thesis")
-    local R = value_of(spec.tire_radius, c, nil)
-    -- the enveloping tyre: a property file next to the study and/or cam
-    -- parameters (hd.tyre), for the tandem and footprint inputs only
-    local tyre_name, cam = value_of(spec.tyre, c, nil), value_of(spec.cam, c, nil)
-    local tyre, tyre_file
-    if road.ENVELOPING[input] then
-      cases_mod.check_tyres(model, input)
-      tyre_file = tyre_name and ctx.read_tyre(tyre_name) or nil
-      tyre = require("hd.tyre").resolve { file = tyre_file, radius = R or desc.tire_radius, cam = cam,
-                                          what = "cases{} cam" }
-    elseif tyre_name or cam then
-      die("cases{}: tyre and cam apply to the enveloping inputs (input = \"tandem\" or \"footprint\"), not %s", input)
-    end
-    -- the radius the build uses (the case's, else the road's) is part of the key
-    local key = road_key(desc, input, R or desc.tire_radius) .. "," .. require("hd.tyre").key(tyre)
-    local build = { tire_radius = R, tyre = tyre }
-    if road.lateral(desc) then
-      -- a road varying across the lane is built for this model's inputs
-      build.input_y = road.input_lateral(model, values)
-      build.tire_width = value_of(spec.tire_width, c, 0)
-      key = key .. lanes_key(desc, build)
-    end
-    local croad = roads[key]
-    if not croad then
-      croad = road.build(desc, input, build)
-      local tn = tyre and require("hd.tyre").note(tyre_file, desc)
-      if tn and not ctx.noted[tn] then
-        ctx.noted[tn] = true
-        ctx.note(tn)
+  local known = ctx.journal or {}
+  ctx.journal = known
+  local stream = not ctx.shard
+  local t0 = sys.clock()
+  local n_todo, started, hits = 0, 0, 0 -- cases to run, sent to the pool, found already
+  local set_up = false                  -- every case set up
+  local waiting, w_head, w_tail = {}, 1, 0 -- cases waiting for their road, in order
+  local runs, r_head, r_tail = {}, 1, 0 -- chunks in flight, in order (runs[r_head .. r_tail])
+  local owner = {}                      -- jkey -> the group whose run computes it (this call's)
+  local deferred = {}                   -- {g, k}: a case an earlier group of this call computes
+  local foreign = {}                    -- info -> shard (another shard's case)
+
+  -- a chunk of group g's cases to run, todo c0 .. c1
+  local function start(g, c0, c1)
+    local run = (ctx.pool_start or sim.start) {
+      model = g.handle, cases = table.move(g.todo, c0, c1, 1, {}), solver = solver, threads = ctx.threads,
+      progress = ctx.progress and #list > 1, progress_base = started,
+      progress_total = set_up and n_todo or math.max(n_todo, #list - hits), progress_t0 = t0, counters = false }
+    started = started + c1 - c0 + 1
+    r_tail = r_tail + 1
+    runs[r_tail] = { run = run, g = g, c0 = c0 }
+  end
+  -- start the chunks that are ready (final: the last, short ones too)
+  -- while fewer than IN_FLIGHT run
+  local function fill_pool(final)
+    for _, g in ipairs(order) do
+      while r_tail - r_head + 1 < IN_FLIGHT do
+        local left = #g.todo - g.next + 1
+        if left <= 0 or (left < g.size and not final) then break end
+        local c1 = g.next + math.min(left, g.size) - 1
+        start(g, g.next, c1)
+        g.next, g.size = c1 + 1, math.min(2 * g.size, M.CHUNK)
       end
-      roads[key] = croad
-      road_pieces[croad] = croad:count()
-      ctx.roads.n = ctx.roads.n + 1
-      -- once per kind of note in the whole study, not once per gap
-      local notes = { road.note(desc, input) or false, road.radius_note(desc, input, R, "cases{} tire_radius") or false }
-      for _, n in ipairs(notes) do
-        local kind = n and n:gsub("%d+%.?%d*", "#")
-        if n and not ctx.noted[kind] then
-          ctx.noted[kind] = true
-          ctx.note(n .. " (said once: the same holds for the study's other such cases)")
+    end
+  end
+  -- the results of a run are those of the cases run, in order: a case
+  -- that failed is a result too, with its status; only an interruption
+  -- leaves cases without one.  A held signal is raised only after the
+  -- chunk's results are in the journal (guard.hold): the cases that
+  -- finished are kept.  Returns the signal that stopped the run.
+  local function collect(e)
+    local sig
+    guard.hold(true)
+    local ok, err = pcall(function()
+      local out
+      out, sig = e.run:wait()
+      local g, fresh = e.g, {}
+      for j, r in ipairs(out) do
+        local k = g.todo_at[e.c0 + j - 1]
+        local info = g.index[k]
+        -- the record: the result as it came (asked without the solver's
+        -- counters), or its fields a result has
+        local rec = r
+        if r.n_rhs ~= nil then
+          rec = { status = r.status, message = r.message, cpu_s = r.cpu_s, metrics = r.metrics, channels = r.channels,
+                  contact = r.contact, seats = r.seats }
         end
+        g.res[k] = rec
+        known[info.jkey] = rec
+        fresh[#fresh + 1] = { info.jkey, rec }
+        fill_row(ctx, info, rec, nil, colentry)
+        g.filled[k] = true
       end
+      if ctx.journal_file then ctx.journal_file:append(fresh) end
+    end)
+    guard.hold(false)
+    if not ok then error(err, 0) end
+    return sig
+  end
+  -- the runs in flight collected, in order; the first signal that stopped
+  -- one stops the study (the others stop at their next case, and what they
+  -- finished is journalled too)
+  local function drain(sig)
+    if not sig then fill_pool(true) end
+    while runs[r_head] do
+      local e = runs[r_head]
+      runs[r_head], r_head = nil, r_head + 1
+      sig = collect(e) or sig
+      if not sig then fill_pool(true) end
     end
-    local kmh = value_of(spec.speed, c, c.speed)
-    if type(kmh) ~= "number" or not (kmh > 0 and kmh < math.huge) then die("cases{}: case %d has no positive speed (km/h)", i) end
-    local window = value_of(spec.window, c, "thesis")
-    local units = value_of(spec.units, c, window == "thesis" and "g" or "si")
-    local standards = value_of(spec.standards, c, false)
-    local engine = spec.engine or "generated"
-    -- a group shares the model handle: generated code (any parameters) or
-    -- the matrix engine (one per parameter set)
-    local gkey = mname .. "\0" .. engine .. (engine == "matrix" and ("\0" .. journal.literal(pv)) or "")
-    local g = groups[gkey]
-    if not g then
-      local s = { model = model, values = values, engine = engine }
-      local handle, _ = cases_mod.handle(s)
-      g = { model = model, handle = handle, cases = {}, index = {} }
-      groups[gkey] = g
-      order[#order + 1] = g
+    if sig then status.interrupted(sig, "interrupted by signal %d: %s", sig, M.kept_message(ctx)) end
+  end
+  -- the runs at the head that are done, collected (their successors
+  -- started first, so the workers go on)
+  local function poll()
+    while runs[r_head] and runs[r_head].run.done and runs[r_head].run:done() do
+      local e = runs[r_head]
+      runs[r_head], r_head = nil, r_head + 1
+      fill_pool(false)
+      local sig = collect(e)
+      if sig then drain(sig) end
     end
-    local wkind, window_s = window, nil
-    if window ~= "thesis" and window ~= "passage" then
-      if type(window) ~= "number" or not (window > 0 and window < math.huge) then
-        die("cases{}: window must be 'thesis', 'passage' or a positive number of seconds")
-      end
-      wkind, window_s = "fixed", window
+  end
+  -- case k of group g: found already (the journal, an earlier block, or an
+  -- earlier group of this call), another shard's, or to run
+  local function admit(g, k)
+    local info = g.index[k]
+    local o = stream and owner[info.jkey]
+    if o and o ~= g then
+      deferred[#deferred + 1] = { g, k }
+      hits = hits + 1
+      ctx.cases_resumed = (ctx.cases_resumed or 0) + 1
+      return
     end
-    local rate, settle = value_of(spec.rate, c, 1000), value_of(spec.settle, c, 2.0)
-    if type(rate) ~= "number" or not (rate > 0 and rate < math.huge) then die("cases{}: rate must be a positive number of samples per second") end
-    if type(settle) ~= "number" or not (settle >= 0 and settle < math.huge) then die("cases{}: settle must be a non-negative number of seconds") end
-    local outs = value_of(spec.outputs, c, nil) or mi.default_outputs
-    local weighting = value_of(spec.weighting, c, "Wk")
-    local exact_jerk = value_of(spec.exact_jerk, c, false)
-    local chans, seats, seat_label
-    if standards then
-      local ckey = table.concat(outs, "\0") .. "\0" .. weighting .. "\0" .. tostring(exact_jerk)
-      local cached = pset.chans[ckey]
-      if not cached then
-        chans = cases_mod.channels({ model = model, values = values }, outs, weighting)
-        for _, ch in ipairs(chans) do ch.exact_jerk = exact_jerk end
-        -- the multi-axis evaluation at the driver's seat, when the model
-        -- declares the seat's fore-aft or lateral acceleration
-        local driver
-        for _, o in ipairs(outs) do if (mi.labels[o] or o) == "driver" or o == "a_driver" then driver = driver or o end end
-        local seat = driver and cases_mod.seat_outputs(model, driver)
-        if seat then
-          local extra, entry = cases_mod.seat_channels({ model = model, values = values }, seat, #chans)
-          for _, ch in ipairs(extra) do chans[#chans + 1] = ch end
-          seats, seat_label = { entry }, mi.labels[driver] or driver
-        end
-        cached = { chans = chans, seats = seats, seat_label = seat_label }
-        pset.chans[ckey] = cached
-      end
-      chans, seats, seat_label = cached.chans, cached.seats, cached.seat_label
+    local hit = not o and known[info.jkey]
+    if not hit and foreign[info] then
+      g.res[k] = PLACEHOLDER
+    elseif hit then
+      g.res[k] = hit
+      hits = hits + 1
+      ctx.cases_resumed = (ctx.cases_resumed or 0) + 1
+    else
+      g.todo[#g.todo + 1], g.todo_at[#g.todo_at + 1] = g.cases[k], k
+      n_todo = n_todo + 1
+      if stream then owner[info.jkey] = g end
     end
-    local row = { case = i }
-    for k, v in pairs(c) do row[k] = v end
-    row.speed_kmh = kmh
-    rows[i] = row
-    if wkind == "passage" and not pset.wheelbase then pset.wheelbase = cases_mod.wheelbase(model, values) end
-    local case = cases_mod.case {
-      -- the matrix engine's handle holds its parameters already
-      model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
-      window = wkind, window_s = window_s, rate = rate, settle = settle,
-      units = units, outputs = outs, channels = chans, seats = seats,
-      wheelbase = pset.wheelbase, metrics = metric_list(mi, outs),
-    }
+  end
+  -- a case set up but for what needs its road: its window, journal key and
+  -- cost; then admitted (streaming) and the chunks ready started
+  local function finish(w)
+    local g, croad = w.g, w.case.road
+    w.case.metrics = w.metrics
+    local case = cases_mod.case(w.case)
     table.insert(g.cases, case)
     local T, n = case.t_end, case.n_samples
     -- everything this case's numbers depend on, for the resume journal
     -- (journal.key adds the build; the numbers are digested by their bits)
-    local jkey = journal.key("case/2", mname, mi.source_hash, engine, key, kmh, T, n, units, standards, weighting,
-                             exact_jerk, solver_text, pv, outs)
+    local jkey = journal.key("case/2", w.mname, w.mi.source_hash, w.engine, w.key, w.kmh, T, n, w.units, w.standards,
+                             w.weighting, w.exact_jerk, solver_text, w.pv, w.outs)
+    local np = road_pieces[croad]
+    if not np then np = croad:count(); road_pieces[croad] = np end
     -- the estimated cost, for balancing shards: simulated time times the
     -- state size (with the weighting filters), plus the breakpoints
-    local cost = T * (2 * #model.coords + (standards and 8 * #outs or 0)) + 0.01 * road_pieces[croad]
-    table.insert(g.index, { row = row, cols = metric_columns(outs, mi.labels, weighting, standards, seat_label),
-                            contacts = mi.contacts, jkey = jkey, cost = cost })
+    local cost = T * (2 * #w.model.coords + (w.standards and 8 * #w.outs or 0)) + 0.01 * np
+    table.insert(g.index, { row = w.row, cols = w.cols, contacts = w.mi.contacts, jkey = jkey, cost = cost })
+    if stream then
+      admit(g, #g.cases)
+      fill_pool(false)
+    end
   end
-  local total = 0
-  for _, g in ipairs(order) do total = total + #g.cases end
-  local known = ctx.journal or {}
-  ctx.journal = known
-  local foreign = ctx.shard and assign_shards(ctx, order) or {}
-  for _, g in ipairs(order) do
-    -- cases already in the journal (a resumed study, or the same case
-    -- asked twice) are not run again
-    local res, todo, todo_at = {}, {}, {}
-    for k, cs in ipairs(g.cases) do
-      local hit = known[g.index[k].jkey]
-      if not hit and foreign[g.index[k]] then
-        res[k] = PLACEHOLDER
-      elseif hit then
-        res[k] = hit
-        ctx.cases_resumed = (ctx.cases_resumed or 0) + 1
-      else
-        todo[#todo + 1], todo_at[#todo_at + 1] = cs, k
+  -- the waiting cases whose road is ready (all of them: wait), in order
+  local function settle(all)
+    while waiting[w_head] do
+      local w = waiting[w_head]
+      local croad = w.case.road
+      if not all and croad.ready and not croad:ready() then break end
+      waiting[w_head], w_head = nil, w_head + 1
+      finish(w)
+    end
+  end
+
+  local function set_up_cases()
+    for i, c in ipairs(list) do
+      local mname = value_of(spec.model, c, "full_car_8dof")
+      local mi = models_by[mname]
+      if not mi then
+        mi = model_info(models.load(ctx.model_path and ctx.model_path(mname) or mname))
+        models_by[mname] = mi
       end
-    end
-    -- in chunks, each journalled as soon as it is done, so a kill or a
-    -- lost node costs at most one chunk; a chunk runs in the background
-    -- while the previous one's results are read, journalled and put in
-    -- their rows (Lua's part overlaps the simulation's)
-    local t0 = sys.clock()
-    local filled = {}
-    local function start(c0)
-      local c1 = math.min(#todo, c0 + M.CHUNK - 1)
-      return (ctx.pool_start or sim.start) { model = g.handle, cases = table.move(todo, c0, c1, 1, {}), solver = solver,
-                         threads = ctx.threads, progress = ctx.progress and total > 1, progress_base = c0 - 1,
-                         progress_total = #todo, progress_t0 = t0 }
-    end
-    -- the results are those of the cases run, in order: a case that
-    -- failed is a result too, with its status; only an interruption
-    -- leaves cases without one.  A held signal is raised only after the
-    -- chunk's results are in the journal (guard.hold): the cases that
-    -- finished are kept.  Returns the signal that stopped the run.
-    local function collect(run, c0)
-      local sig
-      guard.hold(true)
-      local ok, err = pcall(function()
-        local out
-        out, sig = run:wait()
-        local fresh = {}
-        for j, r in ipairs(out) do
-          local k = todo_at[c0 + j - 1]
-          local rec = { status = r.status, message = r.message, cpu_s = r.cpu_s, metrics = r.metrics,
-                        channels = r.channels, contact = r.contact, seats = r.seats }
-          res[k] = rec
-          known[g.index[k].jkey] = rec
-          fresh[#fresh + 1] = { g.index[k].jkey, rec }
-          fill_row(ctx, g.index[k], rec, nil, colentry)
-          filled[k] = true
+      local model = mi.model
+      local overrides = value_of(spec.set, c, {}) or {}
+      if type(overrides) ~= "table" then die("cases{}: set must be a table of parameter values (or a function of the case returning one)") end
+      -- the parameter values and their vector, once per model and set of
+      -- overrides (most cases share them)
+      local pkey = mname .. "\0" .. overrides_key(overrides)
+      local pset = params_by[pkey]
+      if not pset then
+        local ok, values = pcall(models.gen(model).derive.values, model, overrides, "cases{} set")
+        if not ok then die("%s", values) end
+        pset = { values = values, pv = runtime.param_vector(model, values), chans = {} }
+        params_by[pkey] = pset
+      end
+      local values, pv = pset.values, pset.pv
+      local desc = value_of(spec.road, c)
+      if desc == nil then die("cases{}: road is required (a road, or a function of the case returning one)") end
+      local input = value_of(spec.input, c, "thesis")
+      local R = value_of(spec.tire_radius, c, nil)
+      -- the enveloping tyre: a property file next to the study and/or cam
+      -- parameters (hd.tyre), for the tandem and footprint inputs only
+      local tyre_name, cam = value_of(spec.tyre, c, nil), value_of(spec.cam, c, nil)
+      local tyre, tyre_file
+      if road.ENVELOPING[input] then
+        cases_mod.check_tyres(model, input)
+        tyre_file = tyre_name and ctx.read_tyre(tyre_name) or nil
+        tyre = require("hd.tyre").resolve { file = tyre_file, radius = R or desc.tire_radius, cam = cam,
+                                            what = "cases{} cam" }
+      elseif tyre_name or cam then
+        die("cases{}: tyre and cam apply to the enveloping inputs (input = \"tandem\" or \"footprint\"), not %s", input)
+      end
+      -- the radius the build uses (the case's, else the road's) is part of the key
+      local key = road_key(desc, input, R or desc.tire_radius) .. "," .. require("hd.tyre").key(tyre)
+      -- (an enveloping tyre's road is built in the background)
+      local build = { tire_radius = R, tyre = tyre, background = stream and road.ENVELOPING[input] or nil }
+      if road.lateral(desc) then
+        -- a road varying across the lane is built for this model's inputs
+        build.input_y = road.input_lateral(model, values)
+        build.tire_width = value_of(spec.tire_width, c, 0)
+        key = key .. lanes_key(desc, build)
+      end
+      local croad = roads[key]
+      if not croad then
+        croad = road.build(desc, input, build)
+        local tn = tyre and require("hd.tyre").note(tyre_file, desc)
+        if tn and not ctx.noted[tn] then
+          ctx.noted[tn] = true
+          ctx.note(tn)
         end
-        if ctx.journal_file then ctx.journal_file:append(fresh) end
-      end)
-      guard.hold(false)
-      if not ok then error(err, 0) end
-      return sig
-    end
-    local function stop(sig)
-      status.interrupted(sig, "interrupted by signal %d: %s", sig, M.kept_message(ctx))
-    end
-    local pending, pending_c0
-    for c0 = 1, #todo, M.CHUNK do
-      local run = start(c0)
-      local sig = pending and collect(pending, pending_c0)
-      pending, pending_c0 = run, c0
-      if sig then
-        collect(pending, pending_c0) -- (the run in flight stops at its next case)
-        stop(sig)
+        roads[key] = croad
+        ctx.roads.n = ctx.roads.n + 1
+        -- once per kind of note in the whole study, not once per gap
+        local notes = { road.note(desc, input) or false, road.radius_note(desc, input, R, "cases{} tire_radius") or false }
+        for _, n in ipairs(notes) do
+          local kind = n and n:gsub("%d+%.?%d*", "#")
+          if n and not ctx.noted[kind] then
+            ctx.noted[kind] = true
+            ctx.note(n .. " (said once: the same holds for the study's other such cases)")
+          end
+        end
+      end
+      local kmh = value_of(spec.speed, c, c.speed)
+      if type(kmh) ~= "number" or not (kmh > 0 and kmh < math.huge) then die("cases{}: case %d has no positive speed (km/h)", i) end
+      local window = value_of(spec.window, c, "thesis")
+      local units = value_of(spec.units, c, window == "thesis" and "g" or "si")
+      local standards = value_of(spec.standards, c, false)
+      local engine = spec.engine or "generated"
+      -- a group shares the model handle: generated code (any parameters) or
+      -- the matrix engine (one per parameter set)
+      local gkey = mname .. "\0" .. engine .. (engine == "matrix" and ("\0" .. journal.literal(pv)) or "")
+      local g = groups[gkey]
+      if not g then
+        local s = { model = model, values = values, engine = engine }
+        local handle, _ = cases_mod.handle(s)
+        g = { model = model, handle = handle, cases = {}, index = {}, res = {}, todo = {}, todo_at = {}, filled = {},
+              next = 1, size = math.min(FIRST_CHUNK, M.CHUNK) }
+        groups[gkey] = g
+        order[#order + 1] = g
+      end
+      local wkind, window_s = window, nil
+      if window ~= "thesis" and window ~= "passage" then
+        if type(window) ~= "number" or not (window > 0 and window < math.huge) then
+          die("cases{}: window must be 'thesis', 'passage' or a positive number of seconds")
+        end
+        wkind, window_s = "fixed", window
+      end
+      local rate, settle_s = value_of(spec.rate, c, 1000), value_of(spec.settle, c, 2.0)
+      if type(rate) ~= "number" or not (rate > 0 and rate < math.huge) then die("cases{}: rate must be a positive number of samples per second") end
+      if type(settle_s) ~= "number" or not (settle_s >= 0 and settle_s < math.huge) then die("cases{}: settle must be a non-negative number of seconds") end
+      local outs = value_of(spec.outputs, c, nil) or mi.default_outputs
+      local weighting = value_of(spec.weighting, c, "Wk")
+      local exact_jerk = value_of(spec.exact_jerk, c, false)
+      local chans, seats, seat_label
+      if standards then
+        local ckey = table.concat(outs, "\0") .. "\0" .. weighting .. "\0" .. tostring(exact_jerk)
+        local cached = pset.chans[ckey]
+        if not cached then
+          chans = cases_mod.channels({ model = model, values = values }, outs, weighting)
+          for _, ch in ipairs(chans) do ch.exact_jerk = exact_jerk end
+          -- the multi-axis evaluation at the driver's seat, when the model
+          -- declares the seat's fore-aft or lateral acceleration
+          local driver
+          for _, o in ipairs(outs) do if (mi.labels[o] or o) == "driver" or o == "a_driver" then driver = driver or o end end
+          local seat = driver and cases_mod.seat_outputs(model, driver)
+          if seat then
+            local extra, entry = cases_mod.seat_channels({ model = model, values = values }, seat, #chans)
+            for _, ch in ipairs(extra) do chans[#chans + 1] = ch end
+            seats, seat_label = { entry }, mi.labels[driver] or driver
+          end
+          cached = { chans = chans, seats = seats, seat_label = seat_label }
+          pset.chans[ckey] = cached
+        end
+        chans, seats, seat_label = cached.chans, cached.seats, cached.seat_label
+      end
+      local row = { case = i }
+      for k, v in pairs(c) do row[k] = v end
+      row.speed_kmh = kmh
+      rows[i] = row
+      if wkind == "passage" and not pset.wheelbase then pset.wheelbase = cases_mod.wheelbase(model, values) end
+      w_tail = w_tail + 1
+      waiting[w_tail] = {
+        g = g, row = row, mname = mname, mi = mi, model = model, engine = engine, key = key, kmh = kmh, units = units,
+        standards = standards, weighting = weighting, exact_jerk = exact_jerk, pv = pv, outs = outs,
+        metrics = metric_list(mi, outs), cols = metric_columns(outs, mi.labels, weighting, standards, seat_label),
+        case = {
+          -- the matrix engine's handle holds its parameters already
+          model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
+          window = wkind, window_s = window_s, rate = rate, settle = settle_s,
+          units = units, outputs = outs, channels = chans, seats = seats,
+          wheelbase = pset.wheelbase,
+        },
+      }
+      if stream then
+        settle(false)
+        poll()
       end
     end
-    if pending then
-      local sig = collect(pending, pending_c0)
-      if sig then stop(sig) end
+    settle(true)
+    set_up = true
+  end
+
+  if stream then
+    -- on an error (a study's, an interruption) the chunks in flight stop
+    -- at their next case (an interruption) or finish, and are journalled
+    local ok, err = pcall(set_up_cases)
+    if not ok then
+      guard.hold(true)
+      while runs[r_head] do
+        local e = runs[r_head]
+        runs[r_head], r_head = nil, r_head + 1
+        pcall(collect, e)
+      end
+      guard.hold(false)
+      error(err, 0)
     end
+    drain()
+  else
+    set_up_cases()
+    foreign = assign_shards(ctx, order)
+    for _, g in ipairs(order) do
+      for k = 1, #g.cases do admit(g, k) end
+      drain()
+    end
+  end
+  for _, d in ipairs(deferred) do
+    local g, k = d[1], d[2]
+    g.res[k] = known[g.index[k].jkey]
+  end
+  for _, g in ipairs(order) do
     for k = 1, #g.cases do
-      local r = res[k]
+      local r = g.res[k]
       if r == nil then error(string.format("internal error: case %d of a cases{} call has no result", k)) end
-      if not filled[k] then fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry) end
+      if not g.filled[k] then fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry) end
     end
   end
   -- columns: the varied names, speed, then metrics in a stable order

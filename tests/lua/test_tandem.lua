@@ -11,6 +11,7 @@ local road = require "hd.road"
 local sim = require "hd.sim"
 local tyre = require "hd.tyre"
 local sandbox = require "gen.sandbox"
+local record = require "hd.record"
 
 local R = 0.381
 
@@ -127,6 +128,43 @@ do
   local ok, err = pcall(road.build, road.parse("bars{n=1, height=0.5, width=0.3}"), "tandem", { tyre = t })
   T.ok(not ok and tostring(err):find("higher than the cam's height b_e", 1, true) ~= nil,
     "a wall higher than b_e is refused", tostring(err))
+  -- built in the background (a study's roads): the refusal, the same
+  -- words, comes when the road is first used, and every time after (a
+  -- study names its own line in either: hd.guard.strip)
+  local bg = road.build(road.parse("bars{n=1, height=0.5, width=0.3}"), "tandem", { tyre = t, background = true })
+  local ok1, err1 = pcall(bg.length, bg)
+  local ok2, err2 = pcall(bg.count, bg)
+  local words = tostring(err):gsub("^[^:]*:%d+: ", "")
+  T.ok(not ok1 and not ok2 and err1 == words and err2 == words, "a background build's refusal is raised when the road is used",
+    tostring(err1))
+end
+
+-- a road built in the background (sim.road_start) is the same road,
+-- bit for bit, as one built at once: tandem and footprint, one track
+-- given twice or two, several builds in flight at a time
+do
+  local descs = { road.parse("circular{n=3, height=0.1, gap=0.4, tire_radius=0.381}"),
+                  road.parse("tracks{left = circular{n=2, height=0.075, gap=0.5, tire_radius=0.381}, right = bars{n=2, height=0.04, width=0.2, gap=0.6}}"),
+                  road.parse("haversine{n=2, height=0.06, length=1.2, gap=0.8}") }
+  local now, later = {}, {}
+  for i, d in ipairs(descs) do
+    for _, input in ipairs({ "tandem", "footprint" }) do
+      now[#now + 1] = road.build(d, input, { tyre = t })
+      later[#later + 1] = road.build(d, input, { tyre = t, background = true })
+    end
+  end
+  local same, ready = true, true
+  for i = #later, 1, -1 do
+    local a, b = now[i], later[i]
+    for tr = 1, 2 do
+      same = same and record.encode(a:pieces(tr)) == record.encode(b:pieces(tr)) and
+             record.encode(a:slope_pieces(tr)) == record.encode(b:slope_pieces(tr))
+    end
+    same = same and a:length() == b:length() and a:count() == b:count()
+    ready = ready and b:ready() and a:ready()
+  end
+  T.ok(same, string.format("%d roads built in the background are those built at once, bit for bit", #later))
+  T.ok(ready, "a road is ready once used")
 end
 
 return T.done()
