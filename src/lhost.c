@@ -21,6 +21,14 @@
 **     number to 7 significant digits (%.7g), anything else (a hole, a
 **     text, NaN, an infinity) null (report.lua's rule, tens of thousands
 **     of numbers)
+**   host.where(res, cond) -> the rows of res (a hd.results table) whose
+**     fields have cond's values, or nil, or false when a key of cond is not
+**     a string (the caller's Lua does those): res.indexes[names] is an
+**     index by the sorted names of cond's fields, key -> the rows (in
+**     order) with that key, made on first use; a key is each field's value
+**     to 12 significant digits (so 0.1 + 0.2 finds 0.3) or as tostring
+**     says, joined by "\0" (results.lua's rule; a study looks up tens of
+**     thousands of times)
 **   host.model_abi                               (HD_MODEL_ABI)
 **   host.build, host.version                     ("0.9.0+HASH" of the sources, "0.9.0")
 */
@@ -325,8 +333,164 @@ static int l_json_numbers(lua_State *L)
   return 1;
 }
 
+/* The numbers' texts of host.where's keys (at most 2^16, then afresh),
+   pushed: a table in the registry. */
+#define KEY_MEMO "hd.host.key_memo"
+static long key_memo_entries;
+static int memo_table(lua_State *L)
+{
+  if (lua_getfield(L, LUA_REGISTRYINDEX, KEY_MEMO) != LUA_TTABLE || key_memo_entries >= 65536) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, KEY_MEMO);
+    key_memo_entries = 0;
+  }
+  return lua_gettop(L);
+}
+
+/* The key of the table at t over the n names of the list at names
+   (host.where), pushed; a NaN is refused as results.lua's key memo
+   refuses it. */
+static void push_key(lua_State *L, int t, int names, lua_Integer n, int memo)
+{
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  for (lua_Integer i = 1; i <= n; i++) {
+    if (i > 1)
+      luaL_addchar(&b, '\0');
+    lua_geti(L, names, i);
+    lua_gettable(L, t);
+    if (lua_type(L, -1) == LUA_TNUMBER) {
+      double v = lua_tonumber(L, -1);
+      if (v != v)
+        luaL_error(L, "table index is NaN");
+      /* a number's text is remembered (studies ask for the same few), but
+         not a zero's: -0.0 and 0 are one key of a table, not one text */
+      int known = 0;
+      if (v != 0) {
+        lua_pushvalue(L, -1);
+        known = lua_rawget(L, memo) == LUA_TSTRING;
+        if (!known)
+          lua_pop(L, 1);
+      }
+      if (!known) {
+        char num[64];
+        snprintf(num, sizeof num, "%.12g", v);
+        lua_pushstring(L, num);
+        if (v != 0) {
+          lua_pushvalue(L, -2);
+          lua_pushvalue(L, -2);
+          lua_rawset(L, memo);
+          key_memo_entries++;
+        }
+      }
+      lua_remove(L, -2); /* the number; its text on top for the buffer */
+      luaL_addvalue(&b);
+    } else {
+      luaL_tolstring(L, -1, NULL);
+      lua_remove(L, -2); /* the value; its text on top for the buffer */
+      luaL_addvalue(&b);
+    }
+  }
+  luaL_pushresult(&b);
+}
+
+/* The index of the rows at rows (as ipairs gives them) over the n names
+   of the list at names, pushed: key -> the rows with that key, in order. */
+static void push_index(lua_State *L, int rows, int names, lua_Integer n, int memo)
+{
+  lua_newtable(L);
+  int index = lua_gettop(L);
+  for (lua_Integer r = 1; lua_geti(L, rows, r) != LUA_TNIL; r++) {
+    int row = lua_gettop(L);
+    push_key(L, row, names, n, memo);
+    lua_pushvalue(L, -1);
+    if (lua_rawget(L, index) == LUA_TNIL) { /* a new key: its list */
+      lua_pop(L, 1);
+      lua_createtable(L, 1, 0);
+      lua_pushvalue(L, -2);
+      lua_pushvalue(L, -2);
+      lua_rawset(L, index);
+    }
+    lua_pushvalue(L, row);
+    lua_rawseti(L, -2, (lua_Integer)lua_rawlen(L, -2) + 1);
+    lua_settop(L, index);
+  }
+  lua_pop(L, 1); /* the nil that ended the rows */
+}
+
+/* where(res, cond) -> rows | nil | false (see the file's comment).  The
+   names are sorted by Lua's own comparison (as table.sort sorts them). */
+static int l_where(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  lua_settop(L, 2);
+  lua_newtable(L); /* 3: the names */
+  int memo = memo_table(L);
+  lua_Integer n = 0;
+  lua_pushnil(L);
+  while (lua_next(L, 2) != 0) {
+    lua_pop(L, 1);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pushboolean(L, 0);
+      return 1;
+    }
+    lua_pushvalue(L, -1);
+    lua_rawseti(L, 3, ++n);
+  }
+  for (lua_Integer i = 2; i <= n; i++) { /* insertion sort (a few names) */
+    lua_rawgeti(L, 3, i);
+    lua_Integer j = i - 1;
+    for (; j >= 1; j--) {
+      lua_rawgeti(L, 3, j);
+      int less = lua_compare(L, -2, -1, LUA_OPLT);
+      if (!less) {
+        lua_pop(L, 1);
+        break;
+      }
+      lua_rawseti(L, 3, j + 1);
+    }
+    lua_rawseti(L, 3, j + 1);
+  }
+  luaL_Buffer b; /* the names' key of the index */
+  luaL_buffinit(L, &b);
+  for (lua_Integer i = 1; i <= n; i++) {
+    if (i > 1)
+      luaL_addchar(&b, '\0');
+    lua_rawgeti(L, 3, i);
+    luaL_addvalue(&b);
+  }
+  luaL_pushresult(&b);
+  int iname = lua_gettop(L);
+  if (lua_getfield(L, 1, "indexes") == LUA_TNIL) {
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, 1, "indexes");
+  }
+  int indexes = lua_gettop(L);
+  lua_pushvalue(L, iname);
+  if (lua_gettable(L, indexes) == LUA_TNIL) { /* its index, made now */
+    lua_pop(L, 1);
+    lua_getfield(L, 1, "rows");
+    int rows = lua_gettop(L);
+    push_index(L, rows, 3, n, memo);
+    lua_remove(L, rows);
+    lua_pushvalue(L, iname);
+    lua_pushvalue(L, -2);
+    lua_settable(L, indexes);
+  }
+  int index = lua_gettop(L);
+  push_key(L, 2, 3, n, memo);
+  lua_gettable(L, index);
+  return 1;
+}
+
 static const luaL_Reg host_funcs[] = {
   {"base64", l_base64},
+  {"where", l_where},
   {"json_numbers", l_json_numbers},
   {"rows", l_rows},
   {"embedded", l_embedded},

@@ -4,6 +4,8 @@
 --   matched to 12 significant digits), res:column(name), res:unique(name),
 --   res:count().
 
+local host = require "hd.host"
+
 local M = {}
 
 local Results = {}
@@ -31,41 +33,40 @@ local function vkey(v)
   return tostring(v)
 end
 
--- Rows matching every field of cond, in order.  An index per set of
--- field names is built on first use, so repeated lookups cost O(1).
--- (The key of a row, or of cond, over the sorted field names: one value's
--- key as it is, several joined by "\0"; up to four without a table.)
-local function key_of(t, names, n)
-  if n == 1 then return vkey(t[names[1]]) end
-  if n == 2 then return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) end
-  if n == 3 then return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) .. "\0" .. vkey(t[names[3]]) end
-  if n == 4 then
-    return vkey(t[names[1]]) .. "\0" .. vkey(t[names[2]]) .. "\0" .. vkey(t[names[3]]) .. "\0" .. vkey(t[names[4]])
-  end
-  local parts = {}
-  for i = 1, n do parts[i] = vkey(t[names[i]]) end
-  return table.concat(parts, "\0")
-end
-
-function Results:where(cond)
+-- The rows with the value of a field in cond, for every field, in order
+-- (in Lua: cond with a metatable, or keys that are not all strings; the
+-- same index and keys as hd.host.where's).
+local function where_lua(self, cond)
   local names = {}
   for k in pairs(cond) do names[#names + 1] = k end
-  local n = #names
-  if n > 1 then table.sort(names) end
+  table.sort(names)
   local iname = table.concat(names, "\0")
   self.indexes = self.indexes or {}
   local index = self.indexes[iname]
   if not index then
     index = {}
     for _, r in ipairs(self.rows) do
-      local key = key_of(r, names, n)
+      local parts = {}
+      for i, k in ipairs(names) do parts[i] = vkey(r[k]) end
+      local key = table.concat(parts, "\0")
       local list = index[key]
       if not list then list = {}; index[key] = list end
       list[#list + 1] = r
     end
     self.indexes[iname] = index
   end
-  return results(index[key_of(cond, names, n)] or {}, self.columns, self.units)
+  local parts = {}
+  for i, k in ipairs(names) do parts[i] = vkey(cond[k]) end
+  return index[table.concat(parts, "\0")]
+end
+
+-- Rows matching every field of cond, in order.  An index per set of
+-- field names is built on first use, so repeated lookups cost O(1)
+-- (in C: hd.host.where).
+function Results:where(cond)
+  local list = type(cond) == "table" and getmetatable(cond) == nil and host.where(self, cond)
+  if list == false then list = where_lua(self, cond) end
+  return results(list or {}, self.columns, self.units)
 end
 
 function Results:column(name)

@@ -80,4 +80,60 @@ for _, n in ipairs({ 0, 1, 2, 17, #list, #list + 3 }) do
 end
 local proxy = setmetatable({}, { __index = function(_, i) return i % 3 == 0 and "x" or i / 8 end })
 T.eq(host.json_numbers(proxy, 9), jlist(proxy, 9), "JSON numbers read through __index as Lua reads them")
+
+-- results:where (hd.host.where: its index and keys in C) against its rule
+-- in Lua, as results.lua had it: the rows whose fields give cond's key,
+-- each field's value to 12 digits or as tostring says, joined by "\0"
+local results = require "hd.results"
+local function vkey(v)
+  if type(v) == "number" then return string.format("%.12g", v) end
+  return tostring(v)
+end
+local function ref_where(rows, cond)
+  local names = {}
+  for k in pairs(cond) do names[#names + 1] = k end
+  table.sort(names)
+  local function key(t)
+    local parts = {}
+    for i, k in ipairs(names) do parts[i] = vkey(t[k]) end
+    return table.concat(parts, "\0")
+  end
+  local out, want = {}, key(cond)
+  for _, r in ipairs(rows) do if key(r) == want then out[#out + 1] = r end end
+  return out
+end
+local fields = { 0, -0.0, 1, 0.1 + 0.2, 0.3, 1 / 3, 2 ^ 60, 1e21, math.huge, -math.huge, 123456789012, 7, "7", "a\0b",
+                 "", true, false, shown }
+local irows = {}
+for r = 1, 600 do
+  local row = {}
+  for _, k in ipairs({ "a", "b", "c", "d", "e" }) do
+    if rand(8) > 1 then row[k] = fields[rand(#fields)] end
+  end
+  irows[r] = row
+end
+local res = results.new(irows, {}, {})
+local same, asked = true, 0
+for rep = 1, 3 do -- (again: from the indexes made the first time)
+  for r = 1, 600, 7 do
+    for _, names in ipairs({ {}, { "a" }, { "b", "a" }, { "c", "a", "b" }, { "d", "b", "a", "c" }, { "a", "e", "b", "d", "c" } }) do
+      local cond = {}
+      for _, k in ipairs(names) do cond[k] = irows[r][k] end
+      local got, want = res:where(cond).rows, ref_where(irows, cond)
+      asked = asked + 1
+      same = same and #got == #want
+      for i = 1, #want do same = same and got[i] == want[i] end
+    end
+  end
+end
+T.ok(same, string.format("where finds the rows results.lua's Lua rule finds, in order (%d conditions, 0 to 5 fields)", asked))
+T.eq(#res:where({ a = "no such value" }).rows, 0, "a value no row has: no rows")
+local sum = results.new({ { a = 0.3, x = 1 } }, {}, {})
+T.eq(#sum:where({ a = 0.1 + 0.2 }).rows, 1, "0.1 + 0.2 finds 0.3")
+T.ok(not pcall(sum.where, sum, { a = 0 / 0 }), "a NaN is refused (as results.lua's key memo refused it)")
+local mixed = results.new({ { [1] = "x", b = 2 } }, {}, {})
+T.eq(#mixed:where({ [1] = "x" }).rows, 1, "a key that is not a string: looked up in Lua alike")
+local pairs_mt = setmetatable({}, { __pairs = function() return next, { a = 0.3 }, nil end, __index = { a = 0.3 } })
+T.eq(#sum:where(pairs_mt).rows, #ref_where(sum.rows, pairs_mt), "a condition with a metatable (__pairs): looked up in Lua alike")
+
 return T.done()
