@@ -117,6 +117,9 @@ local function expand(spec)
   return out, names
 end
 
+-- The overrides of a case without set.
+local NO_SET = {}
+
 local function value_of(field, c, default)
   if type(field) == "function" then return field(c) end
   if field == nil then return default end
@@ -270,7 +273,9 @@ local function metric_columns(outs, labels, weighting, standards, seat_label)
   if column_lists[mkey] then return column_lists[mkey] end
   local cols = {}
   local function add(e, q, subject)
-    cols[#cols + 1] = { col = metrics.column(e.key, subject, weighting), key = e.key, q = q, source = e.source, entry = e }
+    -- (ch: the channel of a weighted or lumbar metric, in the case's list)
+    cols[#cols + 1] = { col = metrics.column(e.key, subject, weighting), key = e.key, q = q, source = e.source, entry = e,
+                        ch = e.source ~= "output" and cases_mod.channel_of(q, e.source) or nil }
   end
   for q, name in ipairs(subjects) do
     for _, e in ipairs(OUTPUT) do add(e, q, name) end
@@ -288,10 +293,23 @@ local function metric_columns(outs, labels, weighting, standards, seat_label)
   return cols
 end
 
+-- The columns of a contact law's statistics: { {col =, key =, entry =}, ... }
+-- (by its name, for every study).
+local contact_lists = {}
+local function contact_columns(name)
+  local list = contact_lists[name]
+  if not list then
+    list = {}
+    for i, e in ipairs(CONTACT) do list[i] = { col = metrics.column(e.key, name), key = e.key, entry = e } end
+    contact_lists[name] = list
+  end
+  return list
+end
+
 -- A case's row from its result: status, metrics (NaN for a failed case, 0
 -- for another shard's), contact statistics; colentry[col] gets each
--- metric column's catalogue entry.
-local function fill_row(ctx, info, r, shard, colentry)
+-- metric column's catalogue entry (once per list of columns: entered).
+local function fill_row(ctx, info, r, shard, colentry, entered)
   local row = info.row
   row.status = r.status == status.OK and "ok" or ("failed: " .. r.message)
   if r == PLACEHOLDER then row.status = "in shard " .. shard end
@@ -300,30 +318,36 @@ local function fill_row(ctx, info, r, shard, colentry)
   if failed then ctx.failed = ctx.failed + 1 end
   local m, ch, st = r.metrics, r.channels, r.seats
   if failed then m, ch, st = FAILED_METRICS, FAILED_METRICS, FAILED_METRICS end
-  for _, c in ipairs(info.cols) do
-    if c.source == "seat" then
-      local v = (st or {})[1] or {}
-      if c.from then row[c.col] = r == PLACEHOLDER and "" or metrics.class(c.key, v[c.from])
-      else row[c.col] = v[c.key] end
+  local cols = info.cols
+  if not entered[cols] then
+    for _, c in ipairs(cols) do colentry[c.col] = c.entry end
+    entered[cols] = true
+  end
+  local seat
+  for j = 1, #cols do
+    local c = cols[j]
+    local source = c.source
+    if source == "output" then
+      row[c.col] = m[c.q][c.key]
+    elseif source == "seat" then
+      seat = seat or (st or {})[1] or {}
+      if c.from then row[c.col] = r == PLACEHOLDER and "" or metrics.class(c.key, seat[c.from])
+      else row[c.col] = seat[c.key] end
     else
-      local from = c.source == "output" and m[c.q] or ch[cases_mod.channel_of(c.q, c.source)]
-      row[c.col] = from[c.key]
+      row[c.col] = ch[c.ch][c.key]
     end
-    colentry[c.col] = c.entry
   end
   if r.contact then
     for _, cinfo in ipairs(r.contact) do
-      for _, e in ipairs(CONTACT) do
-        local col = metrics.column(e.key, cinfo.name)
-        row[col], colentry[col] = cinfo[e.key], e
+      for _, x in ipairs(contact_columns(cinfo.name)) do
+        row[x.col], colentry[x.col] = cinfo[x.key], x.entry
       end
     end
   else -- another shard's case (0) or a failed one (NaN)
     local v = r == PLACEHOLDER and 0 or 0 / 0
     for _, name in ipairs(info.contacts) do
-      for _, e in ipairs(CONTACT) do
-        local col = metrics.column(e.key, name)
-        row[col], colentry[col] = v, e
+      for _, x in ipairs(contact_columns(name)) do
+        row[x.col], colentry[x.col] = v, x.entry
       end
     end
   end
@@ -362,7 +386,7 @@ function M.run_cases(ctx, spec)
   -- the figures so far are drawn while these cases run
   if ctx.start_figures then ctx.start_figures() end
   local list, vary_names = expand(spec)
-  local colentry = {} -- metric column -> catalogue entry
+  local colentry, entered = {}, {} -- metric column -> catalogue entry; the column lists entered
   local models_by = {}
   local groups, order = {}, {}
   -- built roads are kept for the study's later cases{} blocks too (the
@@ -435,7 +459,7 @@ function M.run_cases(ctx, spec)
         g.res[k] = rec
         known[info.jkey] = rec
         fresh[#fresh + 1] = { info.jkey, rec }
-        fill_row(ctx, info, rec, nil, colentry)
+        fill_row(ctx, info, rec, nil, colentry, entered)
         g.filled[k] = true
       end
       if ctx.journal_file then ctx.journal_file:append(fresh) end
@@ -495,20 +519,19 @@ function M.run_cases(ctx, spec)
   -- a case set up but for what needs its road: its window, journal key and
   -- cost; then admitted (streaming) and the chunks ready started
   local function finish(w)
-    local g, croad = w.g, w.case.road
-    w.case.metrics = w.metrics
-    local case = cases_mod.case(w.case)
+    local g, croad = w.g, w.road
+    local case = cases_mod.case(w)
     table.insert(g.cases, case)
     local T, n = case.t_end, case.n_samples
     -- everything this case's numbers depend on, for the resume journal
     -- (journal.key adds the build; the numbers are digested by their bits)
-    local jkey = journal.key("case/2", w.mname, w.mi.source_hash, w.engine, w.key, w.kmh, T, n, w.units, w.standards,
-                             w.weighting, w.exact_jerk, solver_text, w.pv, w.outs)
+    local jkey = journal.key("case/2", w.mname, w.mi.source_hash, w.engine, w.key, w.speed_kmh, T, n, w.units,
+                             w.standards, w.weighting, w.exact_jerk, solver_text, w.pv, w.outputs)
     local np = road_pieces[croad]
     if not np then np = croad:count(); road_pieces[croad] = np end
     -- the estimated cost, for balancing shards: simulated time times the
     -- state size (with the weighting filters), plus the breakpoints
-    local cost = T * (2 * #w.model.coords + (w.standards and 8 * #w.outs or 0)) + 0.01 * np
+    local cost = T * (2 * #w.model.coords + (w.standards and 8 * #w.outputs or 0)) + 0.01 * np
     table.insert(g.index, { row = w.row, cols = w.cols, contacts = w.mi.contacts, jkey = jkey, cost = cost })
     if stream then
       admit(g, #g.cases)
@@ -519,13 +542,19 @@ function M.run_cases(ctx, spec)
   local function settle(all)
     while waiting[w_head] do
       local w = waiting[w_head]
-      local croad = w.case.road
+      local croad = w.road
       if not all and croad.ready and not croad:ready() then break end
       waiting[w_head], w_head = nil, w_head + 1
       finish(w)
     end
   end
 
+  -- what the case before had, to reuse where this case has the same
+  -- (the cases of a block come in runs that differ in the speed only)
+  local prev = {}
+  local fixed_set = type(spec.set) ~= "function"
+  local fixed_tyre = type(spec.tyre) ~= "function" and type(spec.cam) ~= "function"
+  local tyres_by = {} -- radius -> {tyre, file} (fixed_tyre)
   local function set_up_cases()
     for i, c in ipairs(list) do
       local mname = value_of(spec.model, c, "full_car_8dof")
@@ -535,17 +564,22 @@ function M.run_cases(ctx, spec)
         models_by[mname] = mi
       end
       local model = mi.model
-      local overrides = value_of(spec.set, c, {}) or {}
+      local overrides = value_of(spec.set, c, NO_SET) or NO_SET
       if type(overrides) ~= "table" then die("cases{}: set must be a table of parameter values (or a function of the case returning one)") end
       -- the parameter values and their vector, once per model and set of
       -- overrides (most cases share them)
-      local pkey = mname .. "\0" .. overrides_key(overrides)
-      local pset = params_by[pkey]
-      if not pset then
-        local ok, values = pcall(models.gen(model).derive.values, model, overrides, "cases{} set")
-        if not ok then die("%s", values) end
-        pset = { values = values, pv = runtime.param_vector(model, values), chans = {} }
-        params_by[pkey] = pset
+      local pset
+      if fixed_set and prev.mname == mname then
+        pset = prev.pset
+      else
+        local pkey = mname .. "\0" .. overrides_key(overrides)
+        pset = params_by[pkey]
+        if not pset then
+          local ok, values = pcall(models.gen(model).derive.values, model, overrides, "cases{} set")
+          if not ok then die("%s", values) end
+          pset = { values = values, pv = runtime.param_vector(model, values), chans = {} }
+          params_by[pkey] = pset
+        end
       end
       local values, pv = pset.values, pset.pv
       local desc = value_of(spec.road, c)
@@ -557,15 +591,33 @@ function M.run_cases(ctx, spec)
       local tyre_name, cam = value_of(spec.tyre, c, nil), value_of(spec.cam, c, nil)
       local tyre, tyre_file
       if road.ENVELOPING[input] then
-        cases_mod.check_tyres(model, input)
-        tyre_file = tyre_name and ctx.read_tyre(tyre_name) or nil
-        tyre = require("hd.tyre").resolve { file = tyre_file, radius = R or desc.tire_radius, cam = cam,
-                                            what = "cases{} cam" }
+        if not mi.tyres then
+          cases_mod.check_tyres(model, input)
+          mi.tyres = true
+        end
+        local radius = R or desc.tire_radius
+        local known_tyre = fixed_tyre and radius and tyres_by[radius]
+        if known_tyre then
+          tyre, tyre_file = known_tyre[1], known_tyre[2]
+        else
+          tyre_file = tyre_name and ctx.read_tyre(tyre_name) or nil
+          tyre = require("hd.tyre").resolve { file = tyre_file, radius = radius, cam = cam, what = "cases{} cam" }
+          if fixed_tyre and radius then tyres_by[radius] = { tyre, tyre_file } end
+        end
       elseif tyre_name or cam then
         die("cases{}: tyre and cam apply to the enveloping inputs (input = \"tandem\" or \"footprint\"), not %s", input)
       end
-      -- the radius the build uses (the case's, else the road's) is part of the key
-      local key = road_key(desc, input, R or desc.tire_radius) .. "," .. require("hd.tyre").key(tyre)
+      -- the radius the build uses (the case's, else the road's) is part of
+      -- the key (the same tracks, input, radius and tyre: the same key)
+      local rk = R or (type(desc) == "table" and desc.tire_radius or nil)
+      local key
+      if type(desc) == "table" and prev.left ~= nil and desc.left == prev.left and desc.right == prev.right and
+         input == prev.input and rk == prev.rk and tyre == prev.tyre then
+        key = prev.key
+      else
+        key = road_key(desc, input, R or desc.tire_radius) .. "," .. require("hd.tyre").key(tyre)
+        prev.left, prev.right, prev.input, prev.rk, prev.tyre, prev.key = desc.left, desc.right, input, rk, tyre, key
+      end
       -- (an enveloping tyre's road is built in the background)
       local build = { tire_radius = R, tyre = tyre, background = stream and road.ENVELOPING[input] or nil }
       if road.lateral(desc) then
@@ -602,15 +654,21 @@ function M.run_cases(ctx, spec)
       local engine = spec.engine or "generated"
       -- a group shares the model handle: generated code (any parameters) or
       -- the matrix engine (one per parameter set)
-      local gkey = mname .. "\0" .. engine .. (engine == "matrix" and ("\0" .. journal.literal(pv)) or "")
-      local g = groups[gkey]
-      if not g then
-        local s = { model = model, values = values, engine = engine }
-        local handle, _ = cases_mod.handle(s)
-        g = { model = model, handle = handle, cases = {}, index = {}, res = {}, todo = {}, todo_at = {}, filled = {},
-              next = 1, size = math.min(FIRST_CHUNK, M.CHUNK) }
-        groups[gkey] = g
-        order[#order + 1] = g
+      local g
+      if engine ~= "matrix" and prev.g_mname == mname and prev.g_engine == engine then
+        g = prev.g
+      else
+        local gkey = mname .. "\0" .. engine .. (engine == "matrix" and ("\0" .. journal.literal(pv)) or "")
+        g = groups[gkey]
+        if not g then
+          local s = { model = model, values = values, engine = engine }
+          local handle, _ = cases_mod.handle(s)
+          g = { model = model, handle = handle, cases = {}, index = {}, res = {}, todo = {}, todo_at = {}, filled = {},
+                next = 1, size = math.min(FIRST_CHUNK, M.CHUNK) }
+          groups[gkey] = g
+          order[#order + 1] = g
+        end
+        prev.g_mname, prev.g_engine, prev.g = mname, engine, g
       end
       local wkind, window_s = window, nil
       if window ~= "thesis" and window ~= "passage" then
@@ -652,18 +710,25 @@ function M.run_cases(ctx, spec)
       row.speed_kmh = kmh
       rows[i] = row
       if wkind == "passage" and not pset.wheelbase then pset.wheelbase = cases_mod.wheelbase(model, values) end
+      local metrics_of, cols = metric_list(mi, outs), nil
+      if prev.metrics_of == metrics_of and prev.labels == mi.labels and prev.weighting == weighting and
+         prev.standards == standards and prev.seat_label == seat_label then
+        cols = prev.cols
+      else
+        cols = metric_columns(outs, mi.labels, weighting, standards, seat_label)
+        prev.metrics_of, prev.labels, prev.weighting, prev.standards, prev.seat_label, prev.cols =
+          metrics_of, mi.labels, weighting, standards, seat_label, cols
+      end
       w_tail = w_tail + 1
+      -- the case for cases.case (and the rest finish needs)
       waiting[w_tail] = {
-        g = g, row = row, mname = mname, mi = mi, model = model, engine = engine, key = key, kmh = kmh, units = units,
-        standards = standards, weighting = weighting, exact_jerk = exact_jerk, pv = pv, outs = outs,
-        metrics = metric_list(mi, outs), cols = metric_columns(outs, mi.labels, weighting, standards, seat_label),
-        case = {
-          -- the matrix engine's handle holds its parameters already
-          model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
-          window = wkind, window_s = window_s, rate = rate, settle = settle_s,
-          units = units, outputs = outs, channels = chans, seats = seats,
-          wheelbase = pset.wheelbase,
-        },
+        g = g, row = row, mname = mname, mi = mi, engine = engine, key = key, standards = standards,
+        weighting = weighting, exact_jerk = exact_jerk, pv = pv, cols = cols,
+        -- the matrix engine's handle holds its parameters already
+        model = model, values = values, params = engine ~= "matrix" and pv or nil, road = croad, speed_kmh = kmh,
+        window = wkind, window_s = window_s, rate = rate, settle = settle_s,
+        units = units, outputs = outs, channels = chans, seats = seats,
+        wheelbase = pset.wheelbase, metrics = metrics_of,
       }
       if stream then
         settle(false)
@@ -705,7 +770,7 @@ function M.run_cases(ctx, spec)
     for k = 1, #g.cases do
       local r = g.res[k]
       if r == nil then error(string.format("internal error: case %d of a cases{} call has no result", k)) end
-      if not g.filled[k] then fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry) end
+      if not g.filled[k] then fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry, entered) end
     end
   end
   -- columns: the varied names, speed, then metrics in a stable order
