@@ -13,10 +13,12 @@
 **   host.hash(text) -> 16 hex digits (FNV-1a, 64 bit): a cache key, not a MAC
 **   host.base64(data) -> the standard base64 text (RFC 4648, padded): the
 **     report's embedded figures (megabytes: a Lua loop takes seconds)
-**   host.rows(rows, n, kind) -> the text of a table's rows, each followed by
-**     a newline, their first n fields: kind "csv" as hd.csv writes a field,
-**     "dat" as gnuplot's data blocks (hd.plot); the outputs' tens of
-**     thousands of numbers are formatted here, not one string.format each
+**   host.rows(rows, n, kind [, names]) -> the text of a table's rows, each
+**     followed by a newline, their first n fields (or with names, a list of
+**     n keys, the fields row[names[1]], ..., row[names[n]]): kind "csv" as
+**     hd.csv writes a field, "dat" as gnuplot's data blocks (hd.plot); the
+**     outputs' tens of thousands of numbers are formatted here, not one
+**     string.format each
 **   host.json_numbers(list, n) -> "[v1,...,vn]": the report's chart data, a
 **     number to 7 significant digits (%.7g), anything else (a hole, a
 **     text, NaN, an infinity) null (report.lua's rule, tens of thousands
@@ -275,14 +277,17 @@ static void row_field(lua_State *L, luaL_Buffer *b, int dat)
   luaL_addvalue(b);
 }
 
-/* rows(rows, n, kind) -> text (see the file's comment). */
+/* rows(rows, n, kind [, names]) -> text (see the file's comment). */
 static int l_rows(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
   lua_Integer n = luaL_checkinteger(L, 2);
   static const char *const kinds[] = {"csv", "dat", NULL};
   int dat = luaL_checkoption(L, 3, NULL, kinds);
-  lua_settop(L, 3);
+  int named = !lua_isnoneornil(L, 4);
+  if (named)
+    luaL_checktype(L, 4, LUA_TTABLE);
+  lua_settop(L, 4);
   luaL_Buffer b;
   luaL_buffinit(L, &b);
   for (lua_Integer r = 1;; r++) {
@@ -294,7 +299,11 @@ static int l_rows(lua_State *L)
       if (i > 1)
         luaL_addchar(&b, dat ? ' ' : ',');
       lua_geti(L, 1, r);
-      lua_geti(L, -1, i);
+      if (named) {
+        lua_geti(L, 4, i);
+        lua_gettable(L, -2);
+      } else
+        lua_geti(L, -1, i);
       lua_remove(L, -2);
       row_field(L, &b, dat);
     }

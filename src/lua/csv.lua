@@ -13,6 +13,12 @@ function M.format(header, rows)
   return table.concat(header, ",") .. "\n" .. host.rows(rows, #header, "csv")
 end
 
+-- The same of rows that are tables by name: each row's fields
+-- row[names[1]], ..., row[names[#header]].
+function M.format_named(header, rows, names)
+  return table.concat(header, ",") .. "\n" .. host.rows(rows, #header, "csv", names)
+end
+
 -- Parse CSV text into header and rows of strings (no quoted newlines).
 function M.parse(text)
   local rows = {}

@@ -580,6 +580,7 @@ function M.run_cases(ctx, spec)
           pset = { values = values, pv = runtime.param_vector(model, values), chans = {} }
           params_by[pkey] = pset
         end
+        prev.mname, prev.pset = mname, pset
       end
       local values, pv = pset.values, pset.pv
       local desc = value_of(spec.road, c)
@@ -862,18 +863,12 @@ local function write_csv(ctx, name, res, columns)
       end
     end
   end
-  local rows = {}
-  for i, r in ipairs(res.rows) do
-    local row = {}
-    for k, c in ipairs(columns) do row[k] = r[c] end
-    rows[i] = row
-  end
-  local header = {}
+  local header, names = {}, {}
   for k, c in ipairs(columns) do
     local u = res.units and res.units[c]
-    header[k] = u and (c .. " [" .. u .. "]") or c
+    header[k], names[k] = u and (c .. " [" .. u .. "]") or c, c
   end
-  return write_output(ctx, name, csvmod.format(header, rows), "csv(" .. string.format("%q", tostring(name)) .. ")")
+  return write_output(ctx, name, csvmod.format_named(header, res.rows, names), "csv(" .. string.format("%q", tostring(name)) .. ")")
 end
 
 -- mat(name, res [, columns]) writes one struct, named after the file;

@@ -57,6 +57,20 @@ for _, n in ipairs({ 0, 1, 5, 7, 9 }) do
     string.format("data rows of %d fields as the Lua rules write them", n))
 end
 T.eq(host.rows({}, 3, "csv"), "", "no rows: no text")
+-- rows by name (a study's csv()): the fields row[names[i]], as a copy
+-- into lists writes them
+local keys = { "a", "b", "c", 7, "g" }
+local named, lists = {}, {}
+for r, row in ipairs(rows) do
+  local t, l = {}, {}
+  for i, k in ipairs(keys) do t[k] = row[i]; l[i] = row[i] end
+  named[r], lists[r] = t, l
+end
+named[#named + 1] = setmetatable({}, { __index = function(_, k) return k == "b" and "by __index" or nil end })
+lists[#lists + 1] = { nil, "by __index" }
+for _, kind in ipairs({ "csv", "dat" }) do
+  T.eq(host.rows(named, #keys, kind, keys), host.rows(lists, #keys, kind), "rows by name as the same rows by position (" .. kind .. ")")
+end
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
 T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
 
