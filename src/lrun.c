@@ -31,6 +31,16 @@
 **   sim.start{...same...} -> run: the same cases in the background (the
 **   caller goes on in Lua); run:wait() -> what sim.run returns;
 **   run:done() -> whether the run has finished (wait will not block).
+**   sim.row_plan(cols, rows, keys [, classes]) -> plan: how a study's row
+**       is filled from a case's result: column cols[i] gets metric keys[i]
+**       of result row rows[i] (0-based: the outputs, then the channels,
+**       the contacts, the seats); with classes[i] (a class metric's key)
+**       the class of that value instead (hd_metric_class)
+**   run:fill(rows, plans) (after wait) -> each case j that succeeded: its
+**       row rows[j] (false: none) gets status = "ok", cpu_s and every
+**       column of plans[j] (a NaN left out, a count as an integer): the
+**       values of the results wait returned, written without reading
+**       them back from Lua
 **   sim.catch_interrupts(on), sim.interrupted() -> signal | nil: hold
 **   SIGINT/SIGTERM as a stop request for a whole study.
 **
@@ -53,6 +63,7 @@
 #include "progress.h"
 
 #define RUN_MT "hd.run"
+#define PLAN_MT "hd.row_plan"
 #define WS_MT "hd.workspaces"       /* the pool's metatable */
 #define WS_POOL "hd.workspace_pool" /* the pool itself, in the registry */
 
@@ -648,6 +659,115 @@ static int l_wait(lua_State *L)
   return results(L, ctx);
 }
 
+/* A row plan (sim.row_plan): per column its result row, the metric read
+   and the class it names (-1: the value itself); the columns' names are
+   the userdata's user value, a list. */
+typedef struct row_plan {
+  int n;
+  struct {
+    int row, metric, classify;
+  } col[];
+} row_plan;
+
+/* The catalogue entry of the key at idx of the list at t (a refusal for
+   a key the catalogue does not have: a programming error). */
+static int plan_metric(lua_State *L, int t, lua_Integer i)
+{
+  lua_rawgeti(L, t, i);
+  const char *key = lua_tostring(L, -1);
+  int id = key != NULL ? hd_metric_find(key) : -1;
+  if (id < 0)
+    luaL_error(L, "row_plan: no metric '%s' in the catalogue", key != NULL ? key : "?");
+  lua_pop(L, 1);
+  return id;
+}
+
+/* sim.row_plan(cols, rows, keys [, classes]) -> plan */
+static int l_row_plan(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  int classes = lua_istable(L, 4);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 1);
+  if (n > 100000)
+    return luaL_error(L, "row_plan: too many columns");
+  row_plan *p = lua_newuserdatauv(L, sizeof *p + (size_t)n * sizeof p->col[0], 1);
+  p->n = (int)n;
+  luaL_setmetatable(L, PLAN_MT);
+  for (lua_Integer i = 1; i <= n; i++) {
+    lua_rawgeti(L, 1, i);
+    luaL_argcheck(L, lua_type(L, -1) == LUA_TSTRING, 1, "column names");
+    lua_pop(L, 1);
+    lua_rawgeti(L, 2, i);
+    p->col[i - 1].row = (int)luaL_checkinteger(L, -1);
+    lua_pop(L, 1);
+    p->col[i - 1].metric = plan_metric(L, 3, i);
+    p->col[i - 1].classify = -1;
+    if (classes) {
+      lua_rawgeti(L, 4, i);
+      int is_class = lua_type(L, -1) == LUA_TSTRING;
+      lua_pop(L, 1);
+      if (is_class)
+        p->col[i - 1].classify = plan_metric(L, 4, i);
+    }
+  }
+  lua_pushvalue(L, 1);
+  lua_setiuservalue(L, -2, 1);
+  return 1;
+}
+
+/* run:fill(rows, plans) (see the file's comment) */
+static int l_fill(lua_State *L)
+{
+  run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  if (!ctx->taken)
+    return luaL_error(L, "run:fill(): wait for the run first");
+  lua_settop(L, 3);
+  size_t n = lua_rawlen(L, 2);
+  for (size_t j = 0; j < n && j < ctx->n_run; j++) {
+    const hd_case_result *res = &ctx->cases[j].res;
+    if (lua_rawgeti(L, 2, (lua_Integer)j + 1) != LUA_TTABLE || res->status != HD_OK) {
+      lua_settop(L, 3);
+      continue;
+    }
+    int row = lua_gettop(L);
+    lua_rawgeti(L, 3, (lua_Integer)j + 1);
+    row_plan *p = luaL_checkudata(L, -1, PLAN_MT);
+    lua_getiuservalue(L, -1, 1);
+    int names = lua_gettop(L);
+    lua_pushliteral(L, "ok");
+    lua_setfield(L, row, "status");
+    lua_pushnumber(L, res->cpu_s);
+    lua_setfield(L, row, "cpu_s");
+    for (int c = 0; c < p->n; c++) {
+      int r = p->col[c].row, m = p->col[c].metric, k = p->col[c].classify;
+      if (r < 0 || r >= res->n_rows)
+        return luaL_error(L, "run:fill(): case %d has no result row %d", (int)j + 1, r);
+      double v = hd_case_values(res, r)[m];
+      if (v != v)
+        continue; /* NaN: the metric does not apply, left out */
+      lua_rawgeti(L, names, c + 1);
+      if (k >= 0) {
+        const char *cls = hd_metric_class(k, v);
+        if (cls == NULL) {
+          lua_pop(L, 1);
+          continue;
+        }
+        lua_pushstring(L, cls);
+      } else if (hd_metric_catalogue[m].kind == HD_KIND_COUNT)
+        lua_pushinteger(L, (lua_Integer)v);
+      else
+        lua_pushnumber(L, v);
+      lua_settable(L, row);
+    }
+    lua_settop(L, 3);
+  }
+  return 0;
+}
+
 /* catch_interrupts(on [, grace seconds]) */
 static int l_catch_interrupts(lua_State *L)
 {
@@ -672,12 +792,14 @@ static int l_interrupted(lua_State *L)
 static const luaL_Reg run_methods[] = {
   {"wait", l_wait},
   {"done", l_done},
+  {"fill", l_fill},
   {NULL, NULL},
 };
 
 static const luaL_Reg run_funcs[] = {
   {"run", l_run},
   {"start", l_start},
+  {"row_plan", l_row_plan},
   {"catch_interrupts", l_catch_interrupts},
   {"interrupted", l_interrupted},
   {NULL, NULL},
@@ -695,5 +817,6 @@ void hd_lsim_open_runs(lua_State *L)
      made __gc fail and leak the pool's workspaces) */
   lua_setfield(L, LUA_REGISTRYINDEX, WS_POOL);
   hd_lsim_metatable(L, RUN_MT, run_methods, run_gc);
+  hd_lsim_metatable(L, PLAN_MT, NULL, NULL);
   luaL_setfuncs(L, run_funcs, 0);
 }

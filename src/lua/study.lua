@@ -306,6 +306,41 @@ local function contact_columns(name)
   return list
 end
 
+-- The plan of the rows of a group's cases that succeed, filled in C from
+-- their results (run:fill, sim.row_plan): for info's columns, with
+-- n_ch channels, and the contact laws of result r; made once per group,
+-- column list and number of channels (the column entries given then).
+-- The rows are those fill_row would make (tests/lua/test_study.lua).
+local function row_plan(g, info, r, colentry)
+  local byc = g.plans[info.cols]
+  if not byc then byc = {}; g.plans[info.cols] = byc end
+  local plan = byc[info.n_ch]
+  if plan then return plan end
+  local n_out, n_ch = info.n_out, info.n_ch
+  local laws = {}
+  for k, ci in ipairs(r.contact or {}) do laws[k] = ci.name end
+  local names, from, keys, classes = {}, {}, {}, {}
+  for i, c in ipairs(info.cols) do
+    names[i], keys[i], classes[i] = c.col, c.key, false
+    if c.source == "output" then from[i] = c.q - 1
+    elseif c.source == "seat" then
+      from[i] = n_out + n_ch + #laws
+      if c.from then keys[i], classes[i] = c.from, c.key end
+    else from[i] = n_out + c.ch - 1 end
+    colentry[c.col] = c.entry
+  end
+  for k, name in ipairs(laws) do
+    for _, x in ipairs(contact_columns(name)) do
+      local i = #names + 1
+      names[i], from[i], keys[i], classes[i] = x.col, n_out + n_ch + k - 1, x.key, false
+      colentry[x.col] = x.entry
+    end
+  end
+  plan = sim.row_plan(names, from, keys, classes)
+  byc[info.n_ch] = plan
+  return plan
+end
+
 -- A case's row from its result: status, metrics (NaN for a failed case, 0
 -- for another shard's), contact statistics; colentry[col] gets each
 -- metric column's catalogue entry (once per list of columns: entered).
@@ -446,6 +481,10 @@ function M.run_cases(ctx, spec)
       local out
       out, sig = e.run:wait()
       local g, fresh = e.g, {}
+      -- the rows of the cases that succeeded are filled in C (run:fill),
+      -- the others (and a run of optimize{}'s) here
+      local in_c = e.run.fill ~= nil
+      local frows, plans = {}, {}
       for j, r in ipairs(out) do
         local k = g.todo_at[e.c0 + j - 1]
         local info = g.index[k]
@@ -459,9 +498,15 @@ function M.run_cases(ctx, spec)
         g.res[k] = rec
         known[info.jkey] = rec
         fresh[#fresh + 1] = { info.jkey, rec }
-        fill_row(ctx, info, rec, nil, colentry, entered)
+        if in_c and r.status == status.OK then
+          frows[j], plans[j] = info.row, row_plan(g, info, r, colentry)
+        else
+          frows[j] = false
+          fill_row(ctx, info, rec, nil, colentry, entered)
+        end
         g.filled[k] = true
       end
+      if in_c then e.run:fill(frows, plans) end
       if ctx.journal_file then ctx.journal_file:append(fresh) end
     end)
     guard.hold(false)
@@ -532,7 +577,8 @@ function M.run_cases(ctx, spec)
     -- the estimated cost, for balancing shards: simulated time times the
     -- state size (with the weighting filters), plus the breakpoints
     local cost = T * (2 * #w.model.coords + (w.standards and 8 * #w.outputs or 0)) + 0.01 * np
-    table.insert(g.index, { row = w.row, cols = w.cols, contacts = w.mi.contacts, jkey = jkey, cost = cost })
+    table.insert(g.index, { row = w.row, cols = w.cols, contacts = w.mi.contacts, jkey = jkey, cost = cost,
+                            n_out = #w.metrics, n_ch = w.channels and #w.channels or 0 })
     if stream then
       admit(g, #g.cases)
       fill_pool(false)
@@ -665,7 +711,7 @@ function M.run_cases(ctx, spec)
           local s = { model = model, values = values, engine = engine }
           local handle, _ = cases_mod.handle(s)
           g = { model = model, handle = handle, cases = {}, index = {}, res = {}, todo = {}, todo_at = {}, filled = {},
-                next = 1, size = math.min(FIRST_CHUNK, M.CHUNK) }
+                next = 1, size = math.min(FIRST_CHUNK, M.CHUNK), plans = {} }
           groups[gkey] = g
           order[#order + 1] = g
         end

@@ -161,6 +161,57 @@ do
   T.ok(true, "a run collected while in flight finishes first")
 end
 
+-- the rows of the cases that succeed are filled in C (run:fill, from a
+-- plan per column list): the same rows, field for field and in the same
+-- order, as the Lua fill_row makes from the results (which a run of
+-- optimize{} still takes: a run without fill); the ride model's
+-- channels, contacts (lift-off) and seat columns with its classes, and
+-- failed cases beside
+do
+  local function lua_ctx()
+    local c = ctx(2)
+    c.pool_start = function(args)
+      local run = sim.start(args)
+      return { wait = function() return run:wait() end }
+    end
+    return c
+  end
+  local specs = {
+    { model = "full_car_ride", road = function(c) return circular { n = c.n, height = 0.1, gap_ratio = 1, tire_radius = 0.381 } end,
+      vary = { { "n", { 1, 2 } }, { "speed", { 15, 40, 70 } } }, window = "passage", units = "si", standards = true,
+      input = "envelope", tire_radius = 0.381 },
+    { model = "full_car_8dof", road = one_hump, vary = { { "speed", { 10, 30 } } }, solver = { max_steps = 20 } },
+    { model = "full_car_8dof_liftoff", road = one_hump, vary = { { "speed", { 20, 60 } } }, window = "passage", standards = true },
+  }
+  for i, spec in ipairs(specs) do
+    local a = study.run_cases(ctx(2), spec)
+    local b = study.run_cases(lua_ctx(), spec)
+    local same, why, n = #a.rows == #b.rows, nil, 0
+    for r, row in ipairs(a.rows) do
+      local ka, kb = {}, {}
+      for k, v in pairs(row) do ka[#ka + 1] = k; n = n + 1 end
+      for k in pairs(b.rows[r]) do kb[#kb + 1] = k end
+      if table.concat(ka, ",") ~= table.concat(kb, ",") then same, why = false, why or ("fields of row " .. r) end
+      for _, k in ipairs(ka) do
+        local x, y = row[k], b.rows[r][k]
+        if k == "cpu_s" then x, y = type(x), type(y) end -- (measured: differs run to run)
+        if not (x == y or (x ~= x and y ~= y)) or math.type(x) ~= math.type(y) then
+          same, why = false, why or string.format("row %d %s: %s vs %s", r, k, tostring(x), tostring(y))
+        end
+      end
+    end
+    T.ok(same and table.concat(a.columns, ",") == table.concat(b.columns, ","),
+      string.format("rows filled in C = rows filled in Lua, field for field (spec %d, %d fields)", i, n), why)
+    if i == 1 then
+      T.ok(type(a.rows[1].hgcz_seat_driver) == "string" and type(a.rows[1].vdv_total_driver) == "number" and
+           math.type(a.rows[1].liftoffs_tyre_FR) == "integer", "(seat classes, seat values, contact counts among them)",
+           tostring(a.rows[1].hgcz_seat_driver))
+    elseif i == 2 then
+      T.ok(a.rows[1].status:find("^failed") ~= nil, "(failed cases among them)", a.rows[1].status)
+    end
+  end
+end
+
 -- the report's figures are base64 data URIs, encoded in C: RFC 4648's vectors
 local b64 = require("hd.report").base64
 local vectors = { [""] = "", f = "Zg==", fo = "Zm8=", foo = "Zm9v", foob = "Zm9vYg==", fooba = "Zm9vYmE=",
