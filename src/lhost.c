@@ -48,6 +48,7 @@
 #include "humpdyn/model.h"
 #include "lguard.h"
 #include "lhost.h"
+#include "numfmt.h"
 
 const hd_embedded_file *hd_embedded_find(const char *name)
 {
@@ -240,7 +241,7 @@ static void row_field(lua_State *L, luaL_Buffer *b, int dat)
     else if (!dat && v == 0)
       luaL_addchar(b, '0');
     else {
-      snprintf(num, sizeof num, "%.10g", v);
+      hd_format_g(num, sizeof num, 10, v);
       luaL_addstring(b, num);
     }
     return;
@@ -328,7 +329,7 @@ static int l_json_numbers(lua_State *L)
     if (lua_geti(L, 1, i) == LUA_TNUMBER) {
       double v = lua_tonumber(L, -1);
       if (v == v && v != HUGE_VAL && v != -HUGE_VAL) {
-        snprintf(num, sizeof num, "%.7g", v);
+        hd_format_g(num, sizeof num, 7, v);
         text = num;
       }
     }
@@ -385,7 +386,7 @@ static void push_key(lua_State *L, int t, int names, lua_Integer n, int memo)
       }
       if (!known) {
         char num[64];
-        snprintf(num, sizeof num, "%.12g", v);
+        hd_format_g(num, sizeof num, 12, v);
         lua_pushstring(L, num);
         if (v != 0) {
           lua_pushvalue(L, -2);
