@@ -37,6 +37,7 @@
 #include <lua.h>
 
 #include "humpdyn/digest.h"
+#include "numfmt.h"
 
 #define MAX_DEPTH 32
 #define MAX_LINE (1 << 20)
@@ -199,7 +200,7 @@ static void enc_number(lua_State *L, sbuf *b, int idx)
     else if (x == -HUGE_VAL)
       strcpy(buf, "-1/0");
     else {
-      snprintf(buf, sizeof buf, "%.17g", x);
+      hd_format_g(buf, sizeof buf, 17, x); /* %.17g */
       if (strpbrk(buf, ".en") == NULL)
         strcat(buf, ".0"); /* a float stays a float */
     }
@@ -238,11 +239,17 @@ static int is_ident(const char *s, size_t n)
   for (size_t i = 1; i < n; i++)
     if (!((s[i] >= 'a' && s[i] <= 'z') || (s[i] >= 'A' && s[i] <= 'Z') || (s[i] >= '0' && s[i] <= '9') || s[i] == '_'))
       return 0;
-  static const char *const reserved[] = {"and", "break", "do", "else", "elseif", "end", "false", "for", "function",
-                                         "goto", "if", "in", "local", "nil", "not", "or", "repeat", "return", "then",
-                                         "true", "until", "while"};
+  static const struct {
+    const char *word;
+    size_t n;
+  } reserved[] = {{"and", 3},   {"break", 5}, {"do", 2},     {"else", 4},   {"elseif", 6}, {"end", 3},
+                  {"false", 5}, {"for", 3},   {"function", 8}, {"goto", 4}, {"if", 2},     {"in", 2},
+                  {"local", 5}, {"nil", 3},   {"not", 3},    {"or", 2},     {"repeat", 6}, {"return", 6},
+                  {"then", 4},  {"true", 4},  {"until", 5},  {"while", 5}};
+  if (n > 8)
+    return 1; /* longer than every reserved word */
   for (size_t i = 0; i < sizeof reserved / sizeof *reserved; i++)
-    if (strlen(reserved[i]) == n && memcmp(reserved[i], s, n) == 0)
+    if (reserved[i].n == n && memcmp(reserved[i].word, s, n) == 0)
       return 0;
   return 1;
 }

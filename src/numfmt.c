@@ -8,10 +8,18 @@
 
 #include "numfmt.h"
 
-/* The powers of ten a double holds exactly. */
-static const double POW10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-static const uint64_t IPOW10[16] = {1ULL,
+typedef unsigned __int128 u128;
+
+/* 10^k, k = 0 .. 22 (beyond 10^19 in 128 bits). */
+static u128 pow10_u128(int k)
+{
+  u128 v = 1;
+  while (k-- > 0)
+    v *= 10;
+  return v;
+}
+
+static const uint64_t IPOW10[18] = {1ULL,
                                     10ULL,
                                     100ULL,
                                     1000ULL,
@@ -26,39 +34,69 @@ static const uint64_t IPOW10[16] = {1ULL,
                                     1000000000000ULL,
                                     10000000000000ULL,
                                     100000000000000ULL,
-                                    1000000000000000ULL};
+                                    1000000000000000ULL,
+                                    10000000000000000ULL,
+                                    100000000000000000ULL};
 
-/* x (positive, finite) rounded to prec significant digits: the digits as
-   an integer *d in [10^(prec-1), 10^prec) and the decimal exponent of the
-   first one.  x 10^k is one rounded product (or quotient) of x and an
-   exact power of ten, within half its ulp of the true value, so its
-   rounding to an integer is the true one unless its fraction is within
-   an ulp of one half: then (and beyond 1e22) 0, for printf to decide. */
+/* x (positive, finite) rounded to prec significant digits, exactly, as
+   printf rounds (to nearest, a tie to even): the digits as an integer *d
+   in [10^(prec-1), 10^prec) and the decimal exponent of the first one.
+   x = m 2^q with m an integer of 53 bits; x 10^k is then an integer part
+   and a remainder over a unit, both in 128-bit integers, exact while
+   |k| <= 22 and x < 2^74: beyond that 0, for printf to do. */
 static int digits(double x, int prec, uint64_t *d, int *exp10)
 {
+  int e2;
+  double fr = frexp(x, &e2);
+  uint64_t m = (uint64_t)ldexp(fr, 53);
+  int q = e2 - 53;
+  if (q > 74 - 53)
+    return 0;
   int e = (int)floor(log10(x));
   for (int tries = 0; tries < 3; tries++) {
     int k = prec - 1 - e;
     if (k > 22 || k < -22)
       return 0;
-    double s = k >= 0 ? x * POW10[k] : x / POW10[-k];
-    if (s < (double)IPOW10[prec - 1]) { /* log10 said one too many */
+    u128 n, rem, unit;
+    if (k >= 0) { /* m 10^k 2^q: below 2^127 */
+      u128 v = (u128)m * pow10_u128(k);
+      if (q >= 0) {
+        n = v << q;
+        rem = 0;
+        unit = 1;
+      } else if (-q >= 127) {
+        return 0;
+      } else {
+        unit = (u128)1 << -q;
+        n = v >> -q;
+        rem = v & (unit - 1);
+      }
+    } else if (q >= 0) { /* m 2^q / 10^j, m 2^q < 2^74 */
+      u128 v = (u128)m << q;
+      unit = pow10_u128(-k);
+      n = v / unit;
+      rem = v % unit;
+    } else { /* m / (10^j 2^-q): the unit below 2^74 2^53 */
+      unit = pow10_u128(-k) << -q;
+      n = m / unit;
+      rem = m % unit;
+    }
+    if (n < IPOW10[prec - 1]) { /* log10 said one too many */
       e--;
       continue;
     }
-    if (s >= (double)IPOW10[prec]) {
+    if (n >= IPOW10[prec]) {
       e++;
       continue;
     }
-    double whole = floor(s), f = s - whole;
-    if (fabs(f - 0.5) <= nextafter(s, INFINITY) - s)
-      return 0;
-    uint64_t v = (uint64_t)whole + (f > 0.5);
-    if (v == IPOW10[prec]) { /* 9.99... rounded up to 10.0 */
-      v = IPOW10[prec - 1];
+    u128 twice = rem * 2;
+    if (twice > unit || (twice == unit && (n & 1) != 0))
+      n++;
+    if (n == IPOW10[prec]) { /* 9.99... rounded up to 10.0 */
+      n = IPOW10[prec - 1];
       e++;
     }
-    *d = v;
+    *d = (uint64_t)n;
     *exp10 = e;
     return 1;
   }
@@ -88,7 +126,7 @@ int hd_format_g(char *buf, size_t size, int prec, double x)
 {
   if (prec == 0)
     prec = 1;
-  if (prec < 1 || prec > 15 || !isfinite(x) || size < 32)
+  if (prec < 1 || prec > 17 || !isfinite(x) || size < 32)
     return snprintf(buf, size, "%.*g", prec, x);
   char *p = buf;
   double a = x;
@@ -105,7 +143,7 @@ int hd_format_g(char *buf, size_t size, int prec, double x)
   int e;
   if (!digits(a, prec, &d, &e))
     return snprintf(buf, size, "%.*g", prec, x);
-  char dig[16];
+  char dig[18];
   for (int i = prec - 1; i >= 0; i--) {
     dig[i] = (char)('0' + d % 10);
     d /= 10;

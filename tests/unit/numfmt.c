@@ -3,9 +3,9 @@
 ** snprintf's %.Pg writes, for every precision the outputs use and more:
 ** random bit patterns over the whole range, numbers of a few digits (the
 ** speeds, heights and gaps of a study), integers past 2^53, exact ties
-** (0.125, 12345678905) and the doubles on either side of them, the
-** neighbours of every power of ten, negative zero, subnormals,
-** infinities and NaN.
+** (0.125, 12345678905) and the doubles on either side of them, random
+** doubles of the range it decides alone, the neighbours of every power
+** of ten, negative zero, subnormals, infinities and NaN.
 */
 #include <math.h>
 #include <stdint.h>
@@ -50,21 +50,27 @@ static void around(double x)
 
 int main(void)
 {
-  static const int precs[] = {7, 10, 12};
+  static const int precs[] = {7, 10, 12, 17, 15, 16};
   for (int i = 0; i < 600000; i++) { /* any bits */
     uint64_t b = next_u64();
     double x;
     memcpy(&x, &b, sizeof x);
-    check(x, precs[i % 3]);
+    check(x, precs[i % 6]);
   }
   tap_ok(wrong == 0, "random doubles of every exponent: as printf (%ld checked) %s", checked, first_wrong);
   long before = wrong;
+  for (int i = 0; i < 600000; i++) { /* random doubles from 1e-22 to 2^80, where no printf is asked */
+    double x = ldexp((double)(next_u64() >> 11), (int)(next_u64() % 150) - 126);
+    check(x, precs[i % 6]);
+  }
+  tap_ok(wrong == before, "random doubles of the exact range: as printf %s", first_wrong);
+  before = wrong;
   for (int i = 0; i < 400000; i++) { /* values of a few digits, and their arithmetic */
     double x = (double)(next_u64() % 200001) / pow(10.0, (double)(next_u64() % 7));
-    check(x, precs[i % 3]);
-    check(x * 3.6, precs[i % 3]);
-    check(x / 3.6, precs[i % 3]);
-    check(0.1 * (double)(i % 1000) + 0.2, precs[i % 3]);
+    check(x, precs[i % 6]);
+    check(x * 3.6, precs[i % 6]);
+    check(x / 3.6, precs[i % 6]);
+    check(0.1 * (double)(i % 1000) + 0.2, precs[i % 6]);
   }
   tap_ok(wrong == before, "numbers of a few digits and their products: as printf %s", first_wrong);
   before = wrong;
