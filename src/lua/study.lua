@@ -1057,11 +1057,12 @@ M.CHUNK = 512
 -- "file:line:" and host error tables pass unchanged; a position in
 -- humpdyn's own source (a Lua error inside a word) is replaced by the
 -- study's line (hd.guard.strip).
+-- (The word's values pass through without a table: pass is tail-called,
+-- so the frames above it are those above the wrapper.)
 local function located(fn, sources)
-  return function(...)
-    local r = table.pack(pcall(fn, ...))
-    if r[1] then return table.unpack(r, 2, r.n) end
-    local e = r[2]
+  local function pass(ok, ...)
+    if ok then return ... end
+    local e = ...
     if type(e) == "string" then
       local stripped, had = guard.strip(e)
       if had or not e:match("^[^\n]-:%d+: ") then
@@ -1080,6 +1081,7 @@ local function located(fn, sources)
     end
     error(e, 0)
   end
+  return function(...) return pass(pcall(fn, ...)) end
 end
 
 -- "N finished cases are kept in JOURNAL; ..." for an interruption.
