@@ -96,7 +96,7 @@ static void set_string(lua_State *L, const char *field, const char *s)
 
 /* model:info(): the model's descriptor as a table (name, title, source,
    hash, sizes, the names of its coordinates, inputs, parameters and
-   outputs, output units, check messages). */
+   outputs, output units, check messages, its contact laws). */
 static int model_info(lua_State *L)
 {
   const hd_model_type *t = hd_lsim_model(L, 1);
@@ -118,6 +118,13 @@ static int model_info(lua_State *L)
   set_strings(L, "output_names", t->output_names, t->n_output);
   set_strings(L, "output_units", t->output_units, t->n_output);
   set_strings(L, "check_messages", t->check_messages, t->check_messages ? t->n_check : 0);
+  lua_newtable(L); /* the switching functions of contact laws, in order (a result's contact rows) */
+  for (int k = 0, q = 0; t->event_kinds != NULL && k < t->n_event; k++)
+    if (t->event_kinds[k] == 1) {
+      lua_pushstring(L, t->event_names[k]);
+      lua_rawseti(L, -2, ++q);
+    }
+  lua_setfield(L, -2, "contact_laws");
   lua_createtable(L, t->n_param, 0);
   for (int i = 0; t->param_defaults != NULL && i < t->n_param; i++) {
     lua_pushnumber(L, t->param_defaults[i]);

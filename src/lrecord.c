@@ -18,6 +18,8 @@
 **   record.check(text) -> 16 hex digits: FNV-1a 64 of text (a checksum:
 **       any one changed byte changes it)
 **   record.journal_line(key, v) -> "KEY<TAB>RECORD<TAB>CHECK\n"
+**   record.journal_record(key, text) -> the same of a record encoded
+**       already (text: what encode would write)
 **   record.parse_journal(text, build) -> entries (key -> value), n, damaged
 **       ({ {line =, why =}, ... }), foreign (records of another build),
 **       lines (key -> its line)
@@ -37,7 +39,7 @@
 #include <lua.h>
 
 #include "humpdyn/digest.h"
-#include "numfmt.h"
+#include "recordtext.h"
 
 #define MAX_DEPTH 32
 #define MAX_LINE (1 << 20)
@@ -133,18 +135,14 @@ static int l_check(lua_State *L)
 /* ---- encoding --------------------------------------------------------- */
 
 /* The output buffer: a userdata (its memory freed by __gc), so an error
-   halfway through leaks nothing and values may be pushed while encoding. */
+   halfway through leaks nothing and values may be pushed while encoding.
+   Its text follows the grammar's rules in src/recordtext.c. */
 #define SBUF_MT "hd.record.buffer"
-typedef struct sbuf {
-  char *p;
-  size_t n, cap;
-} sbuf;
+typedef hd_rtext sbuf;
 
 static int sbuf_gc(lua_State *L)
 {
-  sbuf *b = luaL_checkudata(L, 1, SBUF_MT);
-  free(b->p);
-  b->p = NULL;
+  hd_rtext_free(luaL_checkudata(L, 1, SBUF_MT));
   return 0;
 }
 
@@ -153,7 +151,7 @@ static int sbuf_gc(lua_State *L)
 static sbuf *sbuf_new(lua_State *L)
 {
   sbuf *b = lua_newuserdatauv(L, sizeof *b, 0);
-  memset(b, 0, sizeof *b);
+  hd_rtext_init(b);
   if (luaL_newmetatable(L, SBUF_MT)) {
     lua_pushcfunction(L, sbuf_gc);
     lua_setfield(L, -2, "__gc");
@@ -162,96 +160,39 @@ static sbuf *sbuf_new(lua_State *L)
   return b;
 }
 
-/* Append n bytes to the buffer, doubling its room as needed (a Lua error
-   when out of memory). */
+/* Out of memory while writing: a Lua error. */
+static void sb_check(lua_State *L, sbuf *b)
+{
+  if (b->failed)
+    luaL_error(L, "record: out of memory");
+}
+
+/* Append n bytes to the buffer. */
 static void sb_add(lua_State *L, sbuf *b, const char *s, size_t n)
 {
-  if (b->n + n + 1 > b->cap) {
-    size_t cap = b->cap ? b->cap : 256;
-    while (cap < b->n + n + 1)
-      cap *= 2;
-    char *np = realloc(b->p, cap);
-    if (np == NULL)
-      luaL_error(L, "record: out of memory");
-    b->p = np;
-    b->cap = cap;
-  }
-  memcpy(b->p + b->n, s, n);
-  b->n += n;
+  hd_rtext_add(b, s, n);
+  sb_check(L, b);
 }
 
 static void sb_str(lua_State *L, sbuf *b, const char *s) { sb_add(L, b, s, strlen(s)); }
 static void sb_chr(lua_State *L, sbuf *b, char c) { sb_add(L, b, &c, 1); }
 
-/* A number as the decoder reads it back bit for bit: integers as such,
-   floats by %.17g with a ".0" where they would look integral, NaN and
-   the infinities as 0/0, 1/0, -1/0. */
+/* A number as the decoder reads it back bit for bit (hd_rtext_integer,
+   hd_rtext_float). */
 static void enc_number(lua_State *L, sbuf *b, int idx)
 {
-  char buf[64];
-  if (lua_isinteger(L, idx)) {
-    snprintf(buf, sizeof buf, LUA_INTEGER_FMT, (LUAI_UACINT)lua_tointeger(L, idx));
-  } else {
-    double x = lua_tonumber(L, idx);
-    if (x != x)
-      strcpy(buf, "0/0");
-    else if (x == HUGE_VAL)
-      strcpy(buf, "1/0");
-    else if (x == -HUGE_VAL)
-      strcpy(buf, "-1/0");
-    else {
-      hd_format_g(buf, sizeof buf, 17, x); /* %.17g */
-      if (strpbrk(buf, ".en") == NULL)
-        strcat(buf, ".0"); /* a float stays a float */
-    }
-  }
-  sb_str(L, b, buf);
+  if (lua_isinteger(L, idx))
+    hd_rtext_integer(b, (long long)lua_tointeger(L, idx));
+  else
+    hd_rtext_float(b, lua_tonumber(L, idx));
+  sb_check(L, b);
 }
 
-/* A string in double quotes, control, non-ASCII, quote and backslash
-   bytes as \ddd escapes (runs of plain bytes copied at once). */
+/* A string in double quotes with its escapes (hd_rtext_string). */
 static void enc_string(lua_State *L, sbuf *b, const char *s, size_t n)
 {
-  sb_chr(L, b, '"');
-  size_t run = 0;
-  for (size_t i = 0; i < n; i++) {
-    unsigned char c = (unsigned char)s[i];
-    if (c < 0x20 || c >= 0x7f || c == '"' || c == '\\') {
-      sb_add(L, b, s + i - run, run);
-      run = 0;
-      char e[8];
-      snprintf(e, sizeof e, "\\%03u", c);
-      sb_add(L, b, e, 4);
-    } else {
-      run++;
-    }
-  }
-  sb_add(L, b, s + n - run, run);
-  sb_chr(L, b, '"');
-}
-
-/* A table key that may be written bare: a Lua name that is not a
-   reserved word. */
-static int is_ident(const char *s, size_t n)
-{
-  if (n == 0 || !((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_'))
-    return 0;
-  for (size_t i = 1; i < n; i++)
-    if (!((s[i] >= 'a' && s[i] <= 'z') || (s[i] >= 'A' && s[i] <= 'Z') || (s[i] >= '0' && s[i] <= '9') || s[i] == '_'))
-      return 0;
-  static const struct {
-    const char *word;
-    size_t n;
-  } reserved[] = {{"and", 3},   {"break", 5}, {"do", 2},     {"else", 4},   {"elseif", 6}, {"end", 3},
-                  {"false", 5}, {"for", 3},   {"function", 8}, {"goto", 4}, {"if", 2},     {"in", 2},
-                  {"local", 5}, {"nil", 3},   {"not", 3},    {"or", 2},     {"repeat", 6}, {"return", 6},
-                  {"then", 4},  {"true", 4},  {"until", 5},  {"while", 5}};
-  if (n > 8)
-    return 1; /* longer than every reserved word */
-  for (size_t i = 0; i < sizeof reserved / sizeof *reserved; i++)
-    if (reserved[i].n == n && memcmp(reserved[i].word, s, n) == 0)
-      return 0;
-  return 1;
+  hd_rtext_string(b, s, n);
+  sb_check(L, b);
 }
 
 static int cmp_str(const void *a, const void *b)
@@ -320,7 +261,7 @@ static void enc_table(lua_State *L, sbuf *b, int idx, int depth)
       sb_chr(L, b, ',');
     first = 0;
     size_t kl = strlen(strs[i]);
-    if (is_ident(strs[i], kl)) {
+    if (hd_rtext_is_name(strs[i], kl)) {
       sb_add(L, b, strs[i], kl);
     } else {
       sb_chr(L, b, '[');
@@ -394,6 +335,25 @@ static int l_journal_line(lua_State *L)
   sb_add(L, b, key, kl);
   sb_chr(L, b, '\t');
   enc_value(L, b, 2, 0);
+  char check[24];
+  snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p, b->n));
+  sb_str(L, b, check);
+  lua_pushlstring(L, b->p, b->n);
+  return 1;
+}
+
+/* journal_record(key, text) -> "KEY\tTEXT\tCHECK\n": the line of a record
+   encoded already (a study's results, written by the workers in C:
+   src/caserecord.c) */
+static int l_journal_record(lua_State *L)
+{
+  size_t kl, tl;
+  const char *key = luaL_checklstring(L, 1, &kl);
+  const char *text = luaL_checklstring(L, 2, &tl);
+  sbuf *b = sbuf_new(L);
+  sb_add(L, b, key, kl);
+  sb_chr(L, b, '\t');
+  sb_add(L, b, text, tl);
   char check[24];
   snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p, b->n));
   sb_str(L, b, check);
@@ -767,6 +727,7 @@ static int l_parse_journal(lua_State *L)
 static const luaL_Reg record_funcs[] = {
   {"encode", l_encode},           {"decode", l_decode}, {"digest", l_digest},
   {"check", l_check},             {"journal_line", l_journal_line}, {"parse_journal", l_parse_journal},
+  {"journal_record", l_journal_record},
   {NULL, NULL},
 };
 

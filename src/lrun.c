@@ -27,7 +27,10 @@
 **   second value.  A case that fails is a result with its status and
 **   message, never a missing one.
 **   counters = false leaves the solver's counters (n_rhs, ...) out of the
-**   results (a study's records keep status, message, cpu_s and metrics).
+**   results (a study's records keep status, message, cpu_s and metrics);
+**   records = true gives each result as the text of its journal record
+**   instead (what hd.record.encode writes for the result without
+**   counters; src/caserecord.c: written by the worker that ran the case).
 **   sim.start{...same...} -> run: the same cases in the background (the
 **   caller goes on in Lua); run:wait() -> what sim.run returns;
 **   run:done() -> whether the run has finished (wait will not block).
@@ -40,7 +43,7 @@
 **       row rows[j] (false: none) gets status = "ok", cpu_s and every
 **       column of plans[j] (a NaN left out, a count as an integer): the
 **       values of the results wait returned, written without reading
-**       them back from Lua
+**       them back from Lua; returns the list of the cases j that failed
 **   sim.catch_interrupts(on), sim.interrupted() -> signal | nil: hold
 **   SIGINT/SIGTERM as a stop request for a whole study.
 **
@@ -59,6 +62,7 @@
 #include "humpdyn/case.h"
 #include "humpdyn/interrupt.h"
 #include "humpdyn/pool.h"
+#include "caserecord.h"
 #include "lsim.h"
 #include "progress.h"
 
@@ -139,6 +143,7 @@ typedef struct run_case {
   hd_seat *seats;
   int series;
   hd_case_result res;
+  hd_rtext record; /* records = true: the result as its record's text */
 } run_case;
 
 typedef struct run_ctx {
@@ -156,6 +161,8 @@ typedef struct run_ctx {
   int in_flight, caught, taken;
   atomic_int finished; /* the background pool has returned */
   int counters;        /* results carry the solver's counters */
+  int records;         /* results as their records' texts (written by the workers) */
+  const char **contact_laws; /* the model's contact laws, in order (records) */
   size_t n_run;
 } run_ctx;
 
@@ -164,6 +171,9 @@ static void run_one(size_t i, int worker, void *vctx)
   run_ctx *ctx = vctx;
   run_case *rc = &ctx->cases[i];
   hd_case_run(&rc->spec, ctx->ws[worker], &rc->res);
+  if (ctx->records)
+    hd_case_record(&rc->res, rc->spec.n_outputs, rc->spec.n_channels, rc->spec.n_seats, ctx->contact_laws,
+                   &rc->record);
 }
 
 /* The run's pool (in the calling thread, or the background thread of
@@ -214,8 +224,10 @@ static int run_gc(lua_State *L)
     free(rc->spine2004);
     free(rc->seats);
     hd_case_result_free(&rc->res);
+    hd_rtext_free(&rc->record);
   }
   free(ctx->cases);
+  free(ctx->contact_laws);
   free(ctx->ws);
   memset(ctx, 0, sizeof *ctx);
   return 0;
@@ -562,6 +574,14 @@ static run_ctx *prepare(lua_State *L, int *threads)
   lua_getfield(L, 1, "counters");
   ctx->counters = lua_isnil(L, -1) || lua_toboolean(L, -1);
   lua_pop(L, 1);
+  ctx->records = opt_bool(L, 1, "records");
+  if (ctx->records) {
+    ctx->contact_laws = alloc(L, (size_t)ctx->type->n_event + 1, sizeof *ctx->contact_laws);
+    int q = 0;
+    for (int k = 0; ctx->type->event_kinds != NULL && k < ctx->type->n_event; k++)
+      if (ctx->type->event_kinds[k] == 1)
+        ctx->contact_laws[q++] = ctx->type->event_names[k];
+  }
   *threads = opt_int(L, 1, "threads", 1);
   if (*threads <= 0)
     *threads = hd_pool_cpus();
@@ -599,7 +619,13 @@ static int results(lua_State *L, run_ctx *ctx)
     hd_progress_break(&ctx->progress);
   lua_createtable(L, (int)ctx->n_run, 0);
   for (size_t i = 0; i < ctx->n_run; i++) {
-    push_result(L, ctx, &ctx->cases[i]);
+    const run_case *rc = &ctx->cases[i];
+    if (!ctx->records)
+      push_result(L, ctx, rc);
+    else if (rc->record.failed)
+      return luaL_error(L, "out of memory");
+    else
+      lua_pushlstring(L, rc->record.p, rc->record.n);
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   give_back(L, ctx->ws, ctx->n_ws);
@@ -726,11 +752,18 @@ static int l_fill(lua_State *L)
   if (!ctx->taken)
     return luaL_error(L, "run:fill(): wait for the run first");
   lua_settop(L, 3);
+  lua_newtable(L); /* 4: the cases that failed */
+  lua_Integer n_failed = 0;
   size_t n = lua_rawlen(L, 2);
   for (size_t j = 0; j < n && j < ctx->n_run; j++) {
     const hd_case_result *res = &ctx->cases[j].res;
-    if (lua_rawgeti(L, 2, (lua_Integer)j + 1) != LUA_TTABLE || res->status != HD_OK) {
-      lua_settop(L, 3);
+    if (res->status != HD_OK) {
+      lua_pushinteger(L, (lua_Integer)j + 1);
+      lua_rawseti(L, 4, ++n_failed);
+      continue;
+    }
+    if (lua_rawgeti(L, 2, (lua_Integer)j + 1) != LUA_TTABLE) {
+      lua_settop(L, 4);
       continue;
     }
     int row = lua_gettop(L);
@@ -763,9 +796,9 @@ static int l_fill(lua_State *L)
         lua_pushnumber(L, v);
       lua_settable(L, row);
     }
-    lua_settop(L, 3);
+    lua_settop(L, 4);
   }
-  return 0;
+  return 1;
 }
 
 /* catch_interrupts(on [, grace seconds]) */

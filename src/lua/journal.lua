@@ -136,7 +136,8 @@ function Journal:load()
   return M.parse(text, self.path)
 end
 
--- Append entries {{key, result}, ...} in one write.
+-- Append entries {{key, result}, ...} in one write (a result given as
+-- its record's text: sim.start's records, written as it is).
 function Journal:append(list)
   if #list == 0 then return end
   local out = {}
@@ -144,7 +145,9 @@ function Journal:append(list)
     out[1] = HEADER
     self.started = true
   end
-  for _, e in ipairs(list) do out[#out + 1] = record.journal_line(e[1], e[2]) end
+  for _, e in ipairs(list) do
+    out[#out + 1] = type(e[2]) == "string" and record.journal_record(e[1], e[2]) or record.journal_line(e[1], e[2])
+  end
   local ok, err = pcall(self.dir.append, self.dir, self.name, table.concat(out))
   if not ok then error("resume journal: " .. tostring(err), 0) end
 end

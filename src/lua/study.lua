@@ -308,17 +308,17 @@ end
 
 -- The plan of the rows of a group's cases that succeed, filled in C from
 -- their results (run:fill, sim.row_plan): for info's columns, with
--- n_ch channels, and the contact laws of result r; made once per group,
+-- n_ch channels, and the model's contact laws; made once per group,
 -- column list and number of channels (the column entries given then).
 -- The rows are those fill_row would make (tests/lua/test_study.lua).
-local function row_plan(g, info, r, colentry)
+local function row_plan(g, info, colentry)
   local byc = g.plans[info.cols]
   if not byc then byc = {}; g.plans[info.cols] = byc end
   local plan = byc[info.n_ch]
   if plan then return plan end
   local n_out, n_ch = info.n_out, info.n_ch
-  local laws = {}
-  for k, ci in ipairs(r.contact or {}) do laws[k] = ci.name end
+  g.laws = g.laws or g.handle:info().contact_laws
+  local laws = g.laws
   local names, from, keys, classes = {}, {}, {}, {}
   for i, c in ipairs(info.cols) do
     names[i], keys[i], classes[i] = c.col, c.key, false
@@ -451,7 +451,8 @@ function M.run_cases(ctx, spec)
     local run = (ctx.pool_start or sim.start) {
       model = g.handle, cases = table.move(g.todo, c0, c1, 1, {}), solver = solver, threads = ctx.threads,
       progress = ctx.progress and #list > 1, progress_base = started,
-      progress_total = set_up and n_todo or math.max(n_todo, #list - hits), progress_t0 = t0, counters = false }
+      progress_total = set_up and n_todo or math.max(n_todo, #list - hits), progress_t0 = t0, counters = false,
+      records = true }
     started = started + c1 - c0 + 1
     r_tail = r_tail + 1
     runs[r_tail] = { run = run, g = g, c0 = c0 }
@@ -481,32 +482,38 @@ function M.run_cases(ctx, spec)
       local out
       out, sig = e.run:wait()
       local g, fresh = e.g, {}
-      -- the rows of the cases that succeeded are filled in C (run:fill),
-      -- the others (and a run of optimize{}'s) here
+      -- the results come as their records' texts (sim.start's records,
+      -- written in C), the rows of the cases that succeeded filled in C
+      -- (run:fill); a run of optimize{}'s gives tables, its rows filled here
       local in_c = e.run.fill ~= nil
       local frows, plans = {}, {}
       for j, r in ipairs(out) do
         local k = g.todo_at[e.c0 + j - 1]
         local info = g.index[k]
         -- the record: the result as it came (asked without the solver's
-        -- counters), or its fields a result has
+        -- counters), or the fields a result has
         local rec = r
-        if r.n_rhs ~= nil then
+        if type(r) == "table" and r.n_rhs ~= nil then
           rec = { status = r.status, message = r.message, cpu_s = r.cpu_s, metrics = r.metrics, channels = r.channels,
                   contact = r.contact, seats = r.seats }
         end
         g.res[k] = rec
         known[info.jkey] = rec
         fresh[#fresh + 1] = { info.jkey, rec }
-        if in_c and r.status == status.OK then
-          frows[j], plans[j] = info.row, row_plan(g, info, r, colentry)
+        if in_c then
+          frows[j], plans[j] = info.row, row_plan(g, info, colentry)
         else
-          frows[j] = false
-          fill_row(ctx, info, rec, nil, colentry, entered)
+          fill_row(ctx, info, type(rec) == "string" and record.decode(rec) or rec, nil, colentry, entered)
         end
         g.filled[k] = true
       end
-      if in_c then e.run:fill(frows, plans) end
+      if in_c then
+        for _, j in ipairs(e.run:fill(frows, plans)) do -- (the cases that failed)
+          local rec = out[j]
+          if type(rec) == "string" then rec = record.decode(rec) end
+          fill_row(ctx, g.index[g.todo_at[e.c0 + j - 1]], rec, nil, colentry, entered)
+        end
+      end
       if ctx.journal_file then ctx.journal_file:append(fresh) end
     end)
     guard.hold(false)
@@ -817,7 +824,15 @@ function M.run_cases(ctx, spec)
     for k = 1, #g.cases do
       local r = g.res[k]
       if r == nil then error(string.format("internal error: case %d of a cases{} call has no result", k)) end
-      if not g.filled[k] then fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry, entered) end
+      if not g.filled[k] then
+        -- (a result kept as its record's text is read back: the journal's
+        -- own way, numbers to the bit)
+        if type(r) == "string" then
+          r = record.decode(r)
+          known[g.index[k].jkey] = r
+        end
+        fill_row(ctx, g.index[k], r, foreign[g.index[k]], colentry, entered)
+      end
     end
   end
   -- columns: the varied names, speed, then metrics in a stable order

@@ -171,6 +171,7 @@ do
   local function lua_ctx()
     local c = ctx(2)
     c.pool_start = function(args)
+      args.records = nil -- (as optimize{}'s driver: the results as tables)
       local run = sim.start(args)
       return { wait = function() return run:wait() end }
     end
@@ -183,6 +184,27 @@ do
     { model = "full_car_8dof", road = one_hump, vary = { { "speed", { 10, 30 } } }, solver = { max_steps = 20 } },
     { model = "full_car_8dof_liftoff", road = one_hump, vary = { { "speed", { 20, 60 } } }, window = "passage", standards = true },
   }
+  -- records = true: each result as the text of its record, written in C
+  -- by the worker (src/caserecord.c), is what hd.record.encode writes for
+  -- the result table (without counters), byte for byte
+  local record = require "hd.record"
+  for i, spec in ipairs(specs) do
+    local asked = {}
+    local c = ctx(2)
+    c.pool_start = function(args) asked[#asked + 1] = args; return sim.start(args) end
+    study.run_cases(c, spec)
+    local same, n, why = true, 0, nil
+    for _, args in ipairs(asked) do
+      local tables = sim.run { model = args.model, cases = args.cases, solver = args.solver, threads = 2, counters = false }
+      local texts = sim.run { model = args.model, cases = args.cases, solver = args.solver, threads = 2, records = true }
+      for j, t in ipairs(tables) do
+        n = n + 1
+        t.cpu_s, texts[j] = 0.0, texts[j]:gsub("cpu_s=[^,}]+", "cpu_s=0.0") -- (measured: differs run to run)
+        if record.encode(t) ~= texts[j] then same, why = false, why or (record.encode(t) .. "\n" .. texts[j]) end
+      end
+    end
+    T.ok(same and n > 0, string.format("records written in C = record.encode of the results (spec %d, %d cases)", i, n), why)
+  end
   for i, spec in ipairs(specs) do
     local a = study.run_cases(ctx(2), spec)
     local b = study.run_cases(lua_ctx(), spec)
