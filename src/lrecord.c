@@ -18,8 +18,9 @@
 **   record.check(text) -> 16 hex digits: FNV-1a 64 of text (a checksum:
 **       any one changed byte changes it)
 **   record.journal_line(key, v) -> "KEY<TAB>RECORD<TAB>CHECK\n"
-**   record.journal_record(key, text) -> the same of a record encoded
-**       already (text: what encode would write)
+**   record.journal_lines(list [, prefix]) -> prefix and the lines of
+**       entries {key, v}, in one text (v a string: the text of a record
+**       encoded already)
 **   record.parse_journal(text, build) -> entries (key -> value), n, damaged
 **       ({ {line =, why =}, ... }), foreign (records of another build),
 **       lines (key -> its line)
@@ -342,22 +343,51 @@ static int l_journal_line(lua_State *L)
   return 1;
 }
 
-/* journal_record(key, text) -> "KEY\tTEXT\tCHECK\n": the line of a record
-   encoded already (a study's results, written by the workers in C:
+/* journal_lines(list [, prefix]) -> prefix and the lines
+   "KEY\tRECORD\tCHECK\n" of the entries {key, value} of list, in one
+   text: a table value encoded, a string the text of a record encoded
+   already (a study's results, written by the workers in C:
    src/caserecord.c) */
-static int l_journal_record(lua_State *L)
+static int l_journal_lines(lua_State *L)
 {
-  size_t kl, tl;
-  const char *key = luaL_checklstring(L, 1, &kl);
-  const char *text = luaL_checklstring(L, 2, &tl);
-  sbuf *b = sbuf_new(L);
-  sb_add(L, b, key, kl);
-  sb_chr(L, b, '\t');
-  sb_add(L, b, text, tl);
-  char check[24];
-  snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p, b->n));
-  sb_str(L, b, check);
-  lua_pushlstring(L, b->p, b->n);
+  luaL_checktype(L, 1, LUA_TTABLE);
+  size_t pl;
+  const char *prefix = luaL_optlstring(L, 2, "", &pl);
+  lua_settop(L, 2);
+  sbuf *b = sbuf_new(L); /* 3 */
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 1);
+  size_t room = 0; /* the texts' lengths and 64 bytes a line: one allocation */
+  for (lua_Integer i = 1; i <= n; i++) {
+    if (lua_rawgeti(L, 1, i) == LUA_TTABLE && lua_rawgeti(L, -1, 2) == LUA_TSTRING)
+      room += lua_rawlen(L, -1);
+    room += 64;
+    lua_settop(L, 3);
+  }
+  hd_rtext_reserve(b, room + pl);
+  sb_add(L, b, prefix, pl);
+  for (lua_Integer i = 1; i <= n; i++) {
+    lua_rawgeti(L, 1, i);
+    int e = lua_gettop(L);
+    luaL_checktype(L, e, LUA_TTABLE);
+    lua_rawgeti(L, e, 1);
+    lua_rawgeti(L, e, 2);
+    size_t kl, start = b->n;
+    const char *key = luaL_checklstring(L, -2, &kl);
+    sb_add(L, b, key, kl);
+    sb_chr(L, b, '\t');
+    if (lua_type(L, -1) == LUA_TSTRING) {
+      size_t tl;
+      const char *text = lua_tolstring(L, -1, &tl);
+      sb_add(L, b, text, tl);
+    } else {
+      enc_value(L, b, lua_gettop(L), 0);
+    }
+    char check[24];
+    snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p + start, b->n - start));
+    sb_str(L, b, check);
+    lua_settop(L, 3);
+  }
+  lua_pushlstring(L, b->p ? b->p : "", b->n);
   return 1;
 }
 
@@ -727,7 +757,7 @@ static int l_parse_journal(lua_State *L)
 static const luaL_Reg record_funcs[] = {
   {"encode", l_encode},           {"decode", l_decode}, {"digest", l_digest},
   {"check", l_check},             {"journal_line", l_journal_line}, {"parse_journal", l_parse_journal},
-  {"journal_record", l_journal_record},
+  {"journal_lines", l_journal_lines},
   {NULL, NULL},
 };
 

@@ -19,23 +19,28 @@ void hd_rtext_free(hd_rtext *t)
   hd_rtext_init(t);
 }
 
+void hd_rtext_reserve(hd_rtext *t, size_t n)
+{
+  if (t->failed || t->n + n <= t->cap)
+    return;
+  size_t cap = t->cap ? t->cap : 256;
+  while (cap < t->n + n)
+    cap *= 2;
+  char *p = realloc(t->p, cap);
+  if (p == NULL) {
+    t->failed = 1;
+    return;
+  }
+  t->p = p;
+  t->cap = cap;
+}
+
 /* Append n bytes, doubling the room as needed (out of memory: failed). */
 void hd_rtext_add(hd_rtext *t, const char *s, size_t n)
 {
+  hd_rtext_reserve(t, n);
   if (t->failed)
     return;
-  if (t->n + n > t->cap) {
-    size_t cap = t->cap ? t->cap : 256;
-    while (cap < t->n + n)
-      cap *= 2;
-    char *p = realloc(t->p, cap);
-    if (p == NULL) {
-      t->failed = 1;
-      return;
-    }
-    t->p = p;
-    t->cap = cap;
-  }
   memcpy(t->p + t->n, s, n);
   t->n += n;
 }

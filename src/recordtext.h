@@ -24,6 +24,8 @@ typedef struct hd_rtext {
 void hd_rtext_init(hd_rtext *t);
 void hd_rtext_free(hd_rtext *t);
 void hd_rtext_add(hd_rtext *t, const char *s, size_t n);
+/* Room for n more bytes at once (out of memory: failed). */
+void hd_rtext_reserve(hd_rtext *t, size_t n);
 void hd_rtext_char(hd_rtext *t, char c);
 void hd_rtext_integer(hd_rtext *t, long long v);
 void hd_rtext_float(hd_rtext *t, double x);

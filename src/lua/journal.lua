@@ -140,15 +140,9 @@ end
 -- its record's text: sim.start's records, written as it is).
 function Journal:append(list)
   if #list == 0 then return end
-  local out = {}
-  if not self.started then
-    out[1] = HEADER
-    self.started = true
-  end
-  for _, e in ipairs(list) do
-    out[#out + 1] = type(e[2]) == "string" and record.journal_record(e[1], e[2]) or record.journal_line(e[1], e[2])
-  end
-  local ok, err = pcall(self.dir.append, self.dir, self.name, table.concat(out))
+  local text = record.journal_lines(list, not self.started and HEADER or nil)
+  self.started = true
+  local ok, err = pcall(self.dir.append, self.dir, self.name, text)
   if not ok then error("resume journal: " .. tostring(err), 0) end
 end
 
