@@ -29,6 +29,9 @@
 **   road:input_pieces(j)         -> the pieces of input j's own profile
 **   road:eval(track, s)          -> z, dz/ds, d2z/ds2
 **   road:slope(track, s)         -> the effective slope and its derivative d/ds
+**   road:samples(v, T, n, L, origin) -> n rows {t_s, x_m, front_m, rear_m,
+**                                   front_slope, rear_slope} over [0, T] s
+**                                   (a study's profile{}: the left track)
 **   road:length()                -> the distance the inputs cover (m)
 **   road:count()                 -> pieces on both tracks and every input's
 **   sim.dilation_at(pieces, R, s) -> e, de/ds, contact point (the exact
@@ -538,6 +541,42 @@ static int road_slope(lua_State *L)
   return 2;
 }
 
+/* road:samples(v, T, n, L, origin) -> rows: the left track's wheel inputs
+   against time (a study's profile{}), n rows over [0, T] s at v m/s:
+   {t_s, x_m (origin + v t), front_m, rear_m (L behind), front_slope,
+   rear_slope}, as road:eval and road:slope give them. */
+static int road_samples(lua_State *L)
+{
+  hd_road *r = hd_lsim_road(L, 1);
+  double v = luaL_checknumber(L, 2), T = luaL_checknumber(L, 3);
+  lua_Integer n = luaL_checkinteger(L, 4);
+  double wb = luaL_checknumber(L, 5), origin = luaL_checknumber(L, 6);
+  luaL_argcheck(L, n >= 0 && n <= 100000000, 4, "a number of samples");
+  lua_createtable(L, (int)n, 0);
+  for (lua_Integer k = 0; k < n; k++) {
+    double t = (double)k * T / (double)(n - 1), dz, ddz, front, rear, fs, rs, db;
+    hd_profile_eval(&r->track[1], v * t, &front, &dz, &ddz);
+    hd_profile_eval(&r->track[1], v * t - wb, &rear, &dz, &ddz);
+    hd_road_slope(r, 1, v * t, &fs, &db);
+    hd_road_slope(r, 1, v * t - wb, &rs, &db);
+    lua_createtable(L, 0, 6);
+    lua_pushnumber(L, t);
+    lua_setfield(L, -2, "t_s");
+    lua_pushnumber(L, origin + v * t);
+    lua_setfield(L, -2, "x_m");
+    lua_pushnumber(L, front);
+    lua_setfield(L, -2, "front_m");
+    lua_pushnumber(L, rear);
+    lua_setfield(L, -2, "rear_m");
+    lua_pushnumber(L, fs);
+    lua_setfield(L, -2, "front_slope");
+    lua_pushnumber(L, rs);
+    lua_setfield(L, -2, "rear_slope");
+    lua_rawseti(L, -2, k + 1);
+  }
+  return 1;
+}
+
 static int road_length(lua_State *L)
 {
   lua_pushnumber(L, hd_road_length(hd_lsim_road(L, 1)));
@@ -742,6 +781,7 @@ static const luaL_Reg road_methods[] = {
   {"inputs", road_inputs},
   {"input_pieces", road_input_pieces},
   {"ready", road_ready},
+  {"samples", road_samples},
   {NULL, NULL},
 };
 

@@ -1263,13 +1263,9 @@ function M.run(path, opts)
     local L = p.wheelbase or sim.thesis.wheelbase
     local T = p.window or (croad:length() + L) / v + 0.2
     local n = samples(T)
-    local rows = {}
-    for k = 0, n - 1 do
-      local t = k * T / (n - 1)
-      rows[k + 1] = { t_s = t, x_m = info.origin + v * t, front_m = (croad:eval(2, v * t)),
-                      rear_m = (croad:eval(2, v * t - L)), front_slope = (croad:slope(2, v * t)),
-                      rear_slope = (croad:slope(2, v * t - L)) }
-    end
+    -- t = k T / (n - 1), k = 0 .. n - 1: x_m = origin + v t, the left
+    -- track's height and slope at v t and v t - L (in C: road:samples)
+    local rows = croad:samples(v, T, n, L, info.origin)
     return results(rows, { "t_s", "x_m", "front_m", "rear_m", "front_slope", "rear_slope" },
                    { t_s = "s", x_m = "m", front_m = "m", rear_m = "m", front_slope = "m/m", rear_slope = "m/m" })
   end

@@ -173,4 +173,33 @@ do
   T.ok(one > 1e-3, string.format("a hump under the left wheels rolls the car (%.3g rad)", one))
 end
 
+-- road:samples (a study's profile{}, in C) against the rule in Lua it
+-- replaced: t = k T / (n - 1), x = origin + v t, the left track's height
+-- and slope at v t and v t - L, bit for bit (and n = 1: t = 0/0)
+do
+  local rules = { { "circular{n=3, height=0.1, gap=0.2, tire_radius=0.381}", "thesis" },
+                  { "haversine{n=2, height=0.05, length=1, gap=0.5}", "point" },
+                  { "circular{n=2, height=0.075, gap=0.4, tire_radius=0.381}", "envelope" } }
+  local same = true
+  for _, rr in ipairs(rules) do
+    local croad, info = road.build(road.parse(rr[1]), rr[2], {})
+    for _, n in ipairs({ 0, 1, 2, 777 }) do
+      local v, T, L = 20 / 3.6, 1.37, 2.814
+      local got = croad:samples(v, T, n, L, info.origin)
+      same = same and #got == n
+      for k = 0, n - 1 do
+        local t = k * T / (n - 1)
+        local want = { t_s = t, x_m = info.origin + v * t, front_m = (croad:eval(2, v * t)),
+                       rear_m = (croad:eval(2, v * t - L)), front_slope = (croad:slope(2, v * t)),
+                       rear_slope = (croad:slope(2, v * t - L)) }
+        for key, x in pairs(want) do
+          local y = got[k + 1][key]
+          same = same and (x == y or (x ~= x and y ~= y)) and math.type(y) == "float"
+        end
+      end
+    end
+  end
+  T.ok(same, "road:samples gives the rows of profile{}'s rule in Lua, bit for bit")
+end
+
 return T.done()
