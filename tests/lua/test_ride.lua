@@ -165,12 +165,16 @@ end
 -- they were 1.7e-3 off at 10 km/h; the body's Wk peak at 60 km/h stays
 -- 2.8e-5 off even at rtol 1e-10, a residual of the weighting on the
 -- samples that this bound admits)
-do
-  local args = { "--road", "circular{n=2, height=0.10, tire_radius=0.381, gap=0}", "--input", "tandem",
-                 "--window", "passage", "--units", "si", "-j", "1" }
+-- The second train: the occupant lands on the cushion at 60 km/h while
+-- the seat's contact and its damper switch together; the next step must
+-- start from the derivatives after the switch (sim.c), or the Wk peak was
+-- 6.4e-3 off.
+for _, cfg in ipairs({ { "circular{n=2, height=0.10, tire_radius=0.381, gap=0}", { 10, 30, 60 } },
+                       { "circular{n=5, height=0.10, tire_radius=0.381, gap_ratio=1.5}", { 60 } } }) do
+  local args = { "--road", cfg[1], "--input", "tandem", "--window", "passage", "--units", "si", "-j", "1" }
   local spec = cases.from_args(args, model)
   local chans = cases.channels(spec, { "a_driver", "a_body" }, "Wk")
-  local speeds = { 10, 30, 60 }
+  local speeds = cfg[2]
   local post = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
   spec.solver.channel_states, spec.solver.rtol, spec.solver.atol = 1, 1e-10, 1e-12
   local ref = cases.run(spec, speeds, { metrics = { "a_driver" }, channels = chans })
@@ -188,8 +192,49 @@ do
     end
   end
   T.ok(lifts > 0 and worst < 5e-5, string.format(
-    "over contacts that lift off and land (%d lift-offs), the weighting on the samples is within 5e-5 of the filters integrated with the model at rtol 1e-10 (worst %.1e, %s)",
-    lifts, worst, what))
+    "on %s, over contacts that lift off and land (%d lift-offs), the weighting on the samples is within 5e-5 of the filters integrated with the model at rtol 1e-10 (worst %.1e, %s)",
+    cfg[1], lifts, worst, what))
+end
+
+-- the contacts' statistics (lift-offs, time off the road) at the default
+-- tolerance against rtol 1e-10, on trains where tyres and the seat lift off
+-- briefly: the time off is taken from each step's switching function
+-- (events.c's sim_event_stats: where a contact switches inside a step, the
+-- chord's crossing, not half the step; a step cut at a located switch lay
+-- wholly on one side).  Half the step, as it was, left these 5.2e-3 off
+-- (tyre_FR at 96 km/h) and the reproduction's seat at 42 km/h 15 % off
+-- (8.9 ms of 10.5); the one-sided laws' crossings are located by the
+-- Illinois method (events.c); the lift-offs counted are the same
+do
+  local cfgs = {
+    { "circular{n=10, height=0.075, gap_ratio=2, tire_radius=0.381}", { 14, 42, 64 } },
+    { "circular{n=5, height=0.075, gap_ratio=2, tire_radius=0.381}", { 42, 96 } },
+  }
+  local worst, what, lifts = 0, "?", 0
+  for _, cfg in ipairs(cfgs) do
+    local args = { "--road", cfg[1], "--input", "tandem", "--tire-radius", "0.381", "--window", "passage",
+                   "--units", "si", "-j", "1" }
+    local spec = cases.from_args(args, model)
+    local post = cases.run(spec, cfg[2], {})
+    spec.solver.rtol, spec.solver.atol = 1e-10, 1e-13
+    local ref = cases.run(spec, cfg[2], {})
+    for i = 1, #cfg[2] do
+      for k, c in ipairs(ref[i].contact) do
+        local p = post[i].contact[k]
+        lifts = lifts + c.liftoffs
+        T.ok(p.name == c.name and p.liftoffs == c.liftoffs, string.format("%s at %g km/h on %s: %d lift-offs (rtol 1e-10: %d)",
+          c.name, cfg[2][i], cfg[1], p.liftoffs, c.liftoffs))
+        if c.airborne_s > 1e-4 then
+          local d = math.abs(p.airborne_s - c.airborne_s) / c.airborne_s
+          if d > worst then
+            worst, what = d, string.format("%s at %g km/h: %.4g ms vs %.4g", c.name, cfg[2][i], 1e3 * p.airborne_s, 1e3 * c.airborne_s)
+          end
+        end
+      end
+    end
+  end
+  T.ok(lifts > 20 and worst < 1e-3, string.format(
+    "the time each contact spends off (%d lift-offs) is within 1e-3 of rtol 1e-10's (worst %.1e, %s)", lifts, worst, what))
 end
 
 local _ = road
