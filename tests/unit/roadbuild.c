@@ -16,7 +16,7 @@
 
 static void push(hd_profile *pr, double s0, double s1, int kind, double c0, double c1, double c2, double c3)
 {
-  hd_piece p = {s0, s1, kind, {c0, c1, c2, c3}};
+  hd_piece p = {s0, s1, kind, {c0, c1, c2, c3}, {0, 0, 0, 0}};
   if (hd_profile_push(pr, &p) != HD_OK)
     abort();
 }
