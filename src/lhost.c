@@ -19,6 +19,9 @@
 **     hd.csv writes a field, "dat" as gnuplot's data blocks (hd.plot); the
 **     outputs' tens of thousands of numbers are formatted here, not one
 **     string.format each
+**   host.columns(columns, n, kind) -> the same text of n rows given as
+**     columns: row r's fields columns[1][r], columns[2][r], ... (a
+**     figure's x and y lists)
 **   host.json_numbers(list, n) -> "[v1,...,vn]": the report's chart data, a
 **     number to 7 significant digits (%.7g), anything else (a hole, a
 **     text, NaN, an infinity) null (report.lua's rule, tens of thousands
@@ -314,6 +317,32 @@ static int l_rows(lua_State *L)
   return 1;
 }
 
+/* columns(columns, n, kind) -> text (see the file's comment). */
+static int l_columns(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_Integer n = luaL_checkinteger(L, 2);
+  static const char *const kinds[] = {"csv", "dat", NULL};
+  int dat = luaL_checkoption(L, 3, NULL, kinds);
+  lua_settop(L, 3);
+  lua_Integer nc = (lua_Integer)lua_rawlen(L, 1);
+  luaL_Buffer b;
+  luaL_buffinit(L, &b);
+  for (lua_Integer r = 1; r <= n; r++) {
+    for (lua_Integer i = 1; i <= nc; i++) {
+      if (i > 1)
+        luaL_addchar(&b, dat ? ' ' : ',');
+      lua_geti(L, 1, i);
+      lua_geti(L, -1, r);
+      lua_remove(L, -2);
+      row_field(L, &b, dat);
+    }
+    luaL_addchar(&b, '\n');
+  }
+  luaL_pushresult(&b);
+  return 1;
+}
+
 /* json_numbers(list, n) -> text (see the file's comment): list[1..n]
    read as Lua reads them (metamethods too). */
 static int l_json_numbers(lua_State *L)
@@ -502,6 +531,7 @@ static const luaL_Reg host_funcs[] = {
   {"base64", l_base64},
   {"where", l_where},
   {"json_numbers", l_json_numbers},
+  {"columns", l_columns},
   {"rows", l_rows},
   {"embedded", l_embedded},
   {"embedded_names", l_embedded_names},

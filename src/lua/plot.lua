@@ -1,6 +1,7 @@
 -- src/lua/plot.lua (hd.plot): figures through gnuplot.
 --
--- figure{dir=, name= "NAME.svg"|"NAME.png", header=, rows=, series=,
+-- figure{dir=, name= "NAME.svg"|"NAME.png", header=, rows= (or columns=, n=: the
+-- rows given as columns), series=,
 -- title=, xlabel=, ylabel=, ...} writes, in the directory handle dir
 -- (hd.os), the figure's data (NAME.dat, whitespace-separated with a
 -- commented header) and its script (NAME.gp), then runs gnuplot on the
@@ -39,11 +40,26 @@ local quote = esc.gnuplot
 
 -- A data block: its header, then each row's fields (nil and NaN as NaN,
 -- numbers %.10g, texts with white space, control characters and # as _),
--- made in C (hd.host.rows).
-local function data_text(header, rows)
+-- made in C (hd.host.rows); b.rows a list of rows, or b.columns a list of
+-- columns of b.n rows each (hd.host.columns).
+local function data_text(b)
   local h = {}
-  for i, c in ipairs(header) do h[i] = (tostring(c):gsub("[%c%s]", "_")) end
-  return "# " .. table.concat(h, " ") .. "\n" .. require("hd.host").rows(rows, #header, "dat")
+  for i, c in ipairs(b.header) do h[i] = (tostring(c):gsub("[%c%s]", "_")) end
+  local host = require "hd.host"
+  local text = b.columns and host.columns(b.columns, b.n, "dat") or host.rows(b.rows, #b.header, "dat")
+  return "# " .. table.concat(h, " ") .. "\n" .. text
+end
+
+-- Field i of row r of a data block (rows or columns).
+local function field(b, r, i)
+  if b.columns then return b.columns[i][r] end
+  return b.rows[r][i]
+end
+
+-- The rows of a data block.
+local function count(b)
+  if b.columns then return b.n end
+  return #b.rows
 end
 
 -- The words `set key` may get from a figure: positions and switches, and
@@ -182,7 +198,7 @@ function M.figure(f)
   local what = f.what or ("figure " .. tostring(f.name))
   if f.extra ~= nil then error(what .. ": extra (raw gnuplot commands) is no field of a figure", 0) end
   local base, ext = split_name(f.name, { "svg", "png", svg = true, png = true }, what)
-  local blocks = { { header = f.header, rows = f.rows, file = base .. ".dat" } }
+  local blocks = { { header = f.header, rows = f.rows, columns = f.columns, n = f.n, file = base .. ".dat" } }
   local lines = {}
   lines[#lines + 1] = "set title " .. quote(f.title or "")
   lines[#lines + 1] = "set xlabel " .. quote(f.xlabel or "")
@@ -212,7 +228,8 @@ function M.figure(f)
     local file = base .. ".dat"
     if s.data then
       file = string.format("%s_%d.dat", base, i)
-      blocks[#blocks + 1] = { header = s.data.header, rows = s.data.rows, file = file }
+      blocks[#blocks + 1] = { header = s.data.header, rows = s.data.rows, columns = s.data.columns, n = s.data.n,
+                              file = file }
     end
     plots[#plots + 1] = string.format("%s using %d:%d with %s lw 1.5 title %s", quote(file), s.x, s.y,
       style_of(s.style, what .. ": series " .. i), quote(s.title or ""))
@@ -222,9 +239,9 @@ function M.figure(f)
   -- refuses to autoscale nothing, so the figure is a frame that says so
   local finite = false
   for _, s in ipairs(f.series) do
-    local b = s.data or { rows = f.rows }
-    for _, r in ipairs(b.rows) do
-      local x, y = r[s.x], r[s.y]
+    local b = s.data or blocks[1]
+    for r = 1, count(b) do
+      local x, y = field(b, r, s.x), field(b, r, s.y)
       if type(x) == "number" and type(y) == "number" and x == x and y == y and math.abs(y) ~= math.huge then finite = true break end
     end
     if finite then break end
@@ -236,7 +253,7 @@ function M.figure(f)
     if not f.yrange then lines[#lines + 1] = "set yrange [0:1]" end
     plot_cmd = "plot NaN notitle"
   end
-  for _, b in ipairs(blocks) do f.dir:write(b.file, data_text(b.header, b.rows)) end
+  for _, b in ipairs(blocks) do f.dir:write(b.file, data_text(b)) end
   return write_script(f, base, ext, lines, plot_cmd, { svg = { 800, 500 }, png = { 900, 560 } }, nil, what)
 end
 

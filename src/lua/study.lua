@@ -1004,16 +1004,20 @@ local function figure(ctx, f)
   if type(file) ~= "string" or not file:match("%.svg$") then die("figure{}: file must be NAME.svg (png = true writes a PNG beside it)") end
   if f.png ~= nil and type(f.png) ~= "boolean" then die("figure %s: png must be true or false", file) end
   if f.map then return map_figure(ctx, f) end
+  -- each series' points as two columns, x and y (the figure's data
+  -- blocks and its chart's data alike)
   local series = {}
   for i, s in ipairs(f.series or {}) do
     if getmetatable(s.rows) ~= Results then die("figure %s: series %d needs rows = a result of cases{}", file, i) end
-    local rows = {}
+    local xs, ys, n = {}, {}, 0
+    local sx, sy, abs = s.x, s.y, s.abs
     for k, r in ipairs(s.rows.rows) do
-      local x, y = r[s.x], r[s.y]
-      if type(y) == "number" and s.abs then y = math.abs(y) end
-      rows[k] = { x, y }
+      local x, y = r[sx], r[sy]
+      if type(y) == "number" and abs then y = math.abs(y) end
+      xs[k], ys[k], n = x, y, k
     end
-    series[i] = { title = s.title or s.y, x = 1, y = 2, style = s.style, data = { header = { s.x, s.y }, rows = rows } }
+    series[i] = { title = s.title or s.y, x = 1, y = 2, style = s.style,
+                  data = { header = { s.x, s.y }, columns = { xs, ys }, n = n } }
   end
   if #series == 0 then die("figure %s: no series", file) end
   for i, b in ipairs(f.bands or {}) do
@@ -1035,18 +1039,16 @@ local function figure(ctx, f)
     chart.logx, chart.logy = f.logscale:find("x", 1, true) ~= nil, f.logscale:find("y", 1, true) ~= nil
   end
   for i, s in ipairs(series) do
-    local xs, ys = {}, {}
-    for k, r in ipairs(s.data.rows) do xs[k], ys[k] = r[1], r[2] end
-    chart.series[i] = { title = s.title, style = s.style, x = xs, y = ys }
+    chart.series[i] = { title = s.title, style = s.style, x = s.data.columns[1], y = s.data.columns[2] }
   end
   ctx.charts[file] = chart
   local d, base = out_place(ctx, file, "figure{}")
   -- the first series is the figure's own data file; the others get theirs
   local first = series[1]
-  local header, rows = first.data.header, first.data.rows
+  local header, columns, n = first.data.header, first.data.columns, first.data.n
   first.data = nil
   ctx.scripts[#ctx.scripts + 1] = plot.figure {
-    dir = d, name = base, what = "figure " .. file, header = header, rows = rows,
+    dir = d, name = base, what = "figure " .. file, header = header, columns = columns, n = n,
     title = f.title, xlabel = f.xlabel, ylabel = f.ylabel, series = series, key = f.key, logscale = f.logscale,
     bands = f.bands, xrange = f.xrange, yrange = f.yrange, width = f.width, height = f.height,
     png_too = f.png, defer = true,

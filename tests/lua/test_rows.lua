@@ -71,6 +71,16 @@ lists[#lists + 1] = { nil, "by __index" }
 for _, kind in ipairs({ "csv", "dat" }) do
   T.eq(host.rows(named, #keys, kind, keys), host.rows(lists, #keys, kind), "rows by name as the same rows by position (" .. kind .. ")")
 end
+-- rows as columns (a figure's x and y lists, holes too): as the rows
+local cols = {}
+for i = 1, 7 do
+  cols[i] = {}
+  for r = 1, #rows do cols[i][r] = rows[r][i] end
+end
+for _, kind in ipairs({ "csv", "dat" }) do
+  T.eq(host.columns(cols, #rows, kind), host.rows(rows, 7, kind), "rows given as columns as the rows (" .. kind .. ")")
+end
+T.eq(host.columns({ {}, {} }, 0, "dat"), "", "no rows: no text")
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
 T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
 
