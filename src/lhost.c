@@ -22,6 +22,9 @@
 **   host.columns(columns, n, kind) -> the same text of n rows given as
 **     columns: row r's fields columns[1][r], columns[2][r], ... (a
 **     figure's x and y lists)
+**   host.same_lists(lists) -> whether every list of lists has the first's
+**     length (#) and elements (==, so a NaN is not its own equal): the
+**     report's charts whose series share their x values
 **   host.json_numbers(list, n) -> "[v1,...,vn]": the report's chart data, a
 **     number to 7 significant digits (%.7g), anything else (a hole, a
 **     text, NaN, an infinity) null (report.lua's rule, tens of thousands
@@ -317,6 +320,32 @@ static int l_rows(lua_State *L)
   return 1;
 }
 
+/* same_lists(lists) -> boolean (see the file's comment). */
+static int l_same_lists(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  lua_settop(L, 1);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 1);
+  int same = 1;
+  if (n > 0) {
+    lua_rawgeti(L, 1, 1); /* 2: the first */
+    lua_Integer len = luaL_len(L, 2);
+    for (lua_Integer i = 1; same && i <= n; i++) {
+      lua_rawgeti(L, 1, i); /* 3 */
+      same = luaL_len(L, 3) == len;
+      for (lua_Integer k = 1; same && k <= len; k++) {
+        lua_geti(L, 3, k);
+        lua_geti(L, 2, k);
+        same = lua_compare(L, -2, -1, LUA_OPEQ);
+        lua_pop(L, 2);
+      }
+      lua_settop(L, 2);
+    }
+  }
+  lua_pushboolean(L, same);
+  return 1;
+}
+
 /* columns(columns, n, kind) -> text (see the file's comment). */
 static int l_columns(lua_State *L)
 {
@@ -532,6 +561,7 @@ static const luaL_Reg host_funcs[] = {
   {"where", l_where},
   {"json_numbers", l_json_numbers},
   {"columns", l_columns},
+  {"same_lists", l_same_lists},
   {"rows", l_rows},
   {"embedded", l_embedded},
   {"embedded_names", l_embedded_names},

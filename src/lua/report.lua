@@ -147,13 +147,10 @@ local function jlist(list, n) return host.json_numbers(list, n) end
 -- The chart's JSON; series that share their x values (a sweep's speeds)
 -- carry them once, as the figure's "x".
 local function chart_json(c)
-  local x0, shared = c.series[1] and c.series[1].x, true
-  for _, s in ipairs(c.series) do
-    if #s.x ~= #x0 then shared = false break end
-    for k = 1, #x0 do
-      if s.x[k] ~= x0[k] then shared = false break end
-    end
-  end
+  local x0 = c.series[1] and c.series[1].x
+  local xs = {}
+  for i, s in ipairs(c.series) do xs[i] = s.x end
+  local shared = host.same_lists(xs) -- (in C: the series' x lists, element by element)
   local series = {}
   for i, s in ipairs(c.series) do
     local n = math.max(#s.x, #s.y)

@@ -81,6 +81,33 @@ for _, kind in ipairs({ "csv", "dat" }) do
   T.eq(host.columns(cols, #rows, kind), host.rows(rows, 7, kind), "rows given as columns as the rows (" .. kind .. ")")
 end
 T.eq(host.columns({ {}, {} }, 0, "dat"), "", "no rows: no text")
+
+-- host.same_lists: report.lua's check that a chart's series share their x
+-- values, as it was written in Lua (NaN unequal to itself, lengths by #)
+local function ref_same(lists)
+  local x0, shared = lists[1], true
+  for _, x in ipairs(lists) do
+    if #x ~= #x0 then shared = false break end
+    for k = 1, #x0 do
+      if x[k] ~= x0[k] then shared = false break end
+    end
+  end
+  return shared
+end
+local a = {}
+for k = 1, 100 do a[k] = k / 4 end
+local b = table.move(a, 1, #a, 1, {})
+local c = table.move(a, 1, #a, 1, {})
+c[57] = c[57] + 1e-15
+local d = table.move(a, 1, 99, 1, {})
+local e = table.move(a, 1, #a, 1, {})
+e[3] = 0 / 0
+local ints = {}
+for k = 1, 100 do ints[k] = k // 4 == k / 4 and k // 4 or k / 4 end
+local cases_ = { {}, { a }, { a, b }, { a, b, c }, { a, d }, { d, a }, { e }, { a, ints }, { a, b, b, b } }
+local all = true
+for _, l in ipairs(cases_) do all = all and host.same_lists(l) == ref_same(l) end
+T.ok(all, "same_lists as report.lua's loop: equal lists, a last digit apart, a shorter one, NaN, 1 and 1.0")
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
 T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
 
