@@ -26,8 +26,24 @@
 **   run (the first k, in order) and the signal number is returned as a
 **   second value.  A case that fails is a result with its status and
 **   message, never a missing one.
+**   counters = false leaves the solver's counters (n_rhs, ...) out of the
+**   results (a study's records keep status, message, cpu_s and metrics);
+**   records = true gives each result as the text of its journal record
+**   instead (what hd.record.encode writes for the result without
+**   counters; src/caserecord.c: written by the worker that ran the case).
 **   sim.start{...same...} -> run: the same cases in the background (the
-**   caller goes on in Lua); run:wait() -> what sim.run returns.
+**   caller goes on in Lua); run:wait() -> what sim.run returns;
+**   run:done() -> whether the run has finished (wait will not block).
+**   sim.row_plan(cols, rows, keys [, classes]) -> plan: how a study's row
+**       is filled from a case's result: column cols[i] gets metric keys[i]
+**       of result row rows[i] (0-based: the outputs, then the channels,
+**       the contacts, the seats); with classes[i] (a class metric's key)
+**       the class of that value instead (hd_metric_class)
+**   run:fill(rows, plans) (after wait) -> each case j that succeeded: its
+**       row rows[j] (false: none) gets status = "ok", cpu_s and every
+**       column of plans[j] (a NaN left out, a count as an integer): the
+**       values of the results wait returned, written without reading
+**       them back from Lua; returns the list of the cases j that failed
 **   sim.catch_interrupts(on), sim.interrupted() -> signal | nil: hold
 **   SIGINT/SIGTERM as a stop request for a whole study.
 **
@@ -46,10 +62,12 @@
 #include "humpdyn/case.h"
 #include "humpdyn/interrupt.h"
 #include "humpdyn/pool.h"
+#include "caserecord.h"
 #include "lsim.h"
 #include "progress.h"
 
 #define RUN_MT "hd.run"
+#define PLAN_MT "hd.row_plan"
 #define WS_MT "hd.workspaces"       /* the pool's metatable */
 #define WS_POOL "hd.workspace_pool" /* the pool itself, in the registry */
 
@@ -125,6 +143,7 @@ typedef struct run_case {
   hd_seat *seats;
   int series;
   hd_case_result res;
+  hd_rtext record; /* records = true: the result as its record's text */
 } run_case;
 
 typedef struct run_ctx {
@@ -140,6 +159,10 @@ typedef struct run_ctx {
      to be joined, and what the pool returned */
   pthread_t thread;
   int in_flight, caught, taken;
+  atomic_int finished; /* the background pool has returned */
+  int counters;        /* results carry the solver's counters */
+  int records;         /* results as their records' texts (written by the workers) */
+  const char **contact_laws; /* the model's contact laws, in order (records) */
   size_t n_run;
 } run_ctx;
 
@@ -148,6 +171,9 @@ static void run_one(size_t i, int worker, void *vctx)
   run_ctx *ctx = vctx;
   run_case *rc = &ctx->cases[i];
   hd_case_run(&rc->spec, ctx->ws[worker], &rc->res);
+  if (ctx->records)
+    hd_case_record(&rc->res, rc->spec.n_outputs, rc->spec.n_channels, rc->spec.n_seats, ctx->contact_laws,
+                   &rc->record);
 }
 
 /* The run's pool (in the calling thread, or the background thread of
@@ -160,7 +186,9 @@ static void pool(run_ctx *ctx)
 
 static void *background(void *arg)
 {
-  pool(arg);
+  run_ctx *ctx = arg;
+  pool(ctx);
+  atomic_store(&ctx->finished, 1);
   return NULL;
 }
 
@@ -196,8 +224,10 @@ static int run_gc(lua_State *L)
     free(rc->spine2004);
     free(rc->seats);
     hd_case_result_free(&rc->res);
+    hd_rtext_free(&rc->record);
   }
   free(ctx->cases);
+  free(ctx->contact_laws);
   free(ctx->ws);
   memset(ctx, 0, sizeof *ctx);
   return 0;
@@ -387,7 +417,7 @@ static void read_case(lua_State *L, int t, run_ctx *ctx, size_t i)
   rc->spec.type = ctx->type;
   rc->spec.solver = ctx->solver;
   lua_getfield(L, t, "road");
-  rc->spec.road = luaL_testudata(L, -1, HD_ROAD_MT);
+  rc->spec.road = hd_lsim_road_test(L, -1);
   if (rc->spec.road == NULL)
     luaL_error(L, "case %d: road must be a road (hd.sim.road)", (int)i + 1);
   if (rc->spec.road->n_inputs != 0 && rc->spec.road->n_inputs != (size_t)ctx->type->n_input)
@@ -498,17 +528,19 @@ static void push_series(lua_State *L, const run_ctx *ctx, const run_case *rc)
 static void push_result(lua_State *L, const run_ctx *ctx, const run_case *rc)
 {
   const hd_case_result *res = &rc->res;
-  lua_createtable(L, 0, 14);
+  lua_createtable(L, 0, ctx->counters ? 14 : 7);
   set_int(L, "status", res->status);
   lua_pushstring(L, res->message);
   lua_setfield(L, -2, "message");
-  set_int(L, "n_rhs", res->sim.n_rhs);
-  set_int(L, "n_jac", res->sim.n_jac);
-  set_int(L, "n_accel", res->sim.n_accel);
-  set_int(L, "n_steps", res->sim.n_steps);
-  set_int(L, "n_rejected", res->sim.n_rejected);
-  set_int(L, "n_segments", res->sim.n_segments);
-  set_int(L, "n_events", res->sim.n_events);
+  if (ctx->counters) {
+    set_int(L, "n_rhs", res->sim.n_rhs);
+    set_int(L, "n_jac", res->sim.n_jac);
+    set_int(L, "n_accel", res->sim.n_accel);
+    set_int(L, "n_steps", res->sim.n_steps);
+    set_int(L, "n_rejected", res->sim.n_rejected);
+    set_int(L, "n_segments", res->sim.n_segments);
+    set_int(L, "n_events", res->sim.n_events);
+  }
   lua_pushnumber(L, res->cpu_s);
   lua_setfield(L, -2, "cpu_s");
   if (res->status != HD_OK)
@@ -531,6 +563,7 @@ static run_ctx *prepare(lua_State *L, int *threads)
 {
   run_ctx *ctx = lua_newuserdatauv(L, sizeof *ctx, 1);
   memset(ctx, 0, sizeof *ctx);
+  atomic_init(&ctx->finished, 0);
   luaL_setmetatable(L, RUN_MT);
   lua_getfield(L, 1, "model");
   ctx->type = hd_lsim_model(L, -1);
@@ -538,6 +571,17 @@ static run_ctx *prepare(lua_State *L, int *threads)
   lua_getfield(L, 1, "solver");
   read_solver(L, lua_gettop(L), &ctx->solver);
   lua_pop(L, 1);
+  lua_getfield(L, 1, "counters");
+  ctx->counters = lua_isnil(L, -1) || lua_toboolean(L, -1);
+  lua_pop(L, 1);
+  ctx->records = opt_bool(L, 1, "records");
+  if (ctx->records) {
+    ctx->contact_laws = alloc(L, (size_t)ctx->type->n_event + 1, sizeof *ctx->contact_laws);
+    int q = 0;
+    for (int k = 0; ctx->type->event_kinds != NULL && k < ctx->type->n_event; k++)
+      if (ctx->type->event_kinds[k] == 1)
+        ctx->contact_laws[q++] = ctx->type->event_names[k];
+  }
   *threads = opt_int(L, 1, "threads", 1);
   if (*threads <= 0)
     *threads = hd_pool_cpus();
@@ -575,7 +619,13 @@ static int results(lua_State *L, run_ctx *ctx)
     hd_progress_break(&ctx->progress);
   lua_createtable(L, (int)ctx->n_run, 0);
   for (size_t i = 0; i < ctx->n_run; i++) {
-    push_result(L, ctx, &ctx->cases[i]);
+    const run_case *rc = &ctx->cases[i];
+    if (!ctx->records)
+      push_result(L, ctx, rc);
+    else if (rc->record.failed)
+      return luaL_error(L, "out of memory");
+    else
+      lua_pushlstring(L, rc->record.p, rc->record.n);
     lua_rawseti(L, -2, (lua_Integer)i + 1);
   }
   give_back(L, ctx->ws, ctx->n_ws);
@@ -617,6 +667,14 @@ static int l_start(lua_State *L)
   return 1;
 }
 
+/* run:done(): has the run finished (a run not in the background has)? */
+static int l_done(lua_State *L)
+{
+  run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
+  lua_pushboolean(L, !ctx->in_flight || atomic_load(&ctx->finished));
+  return 1;
+}
+
 static int l_wait(lua_State *L)
 {
   run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
@@ -625,6 +683,122 @@ static int l_wait(lua_State *L)
   join(ctx);
   ctx->taken = 1;
   return results(L, ctx);
+}
+
+/* A row plan (sim.row_plan): per column its result row, the metric read
+   and the class it names (-1: the value itself); the columns' names are
+   the userdata's user value, a list. */
+typedef struct row_plan {
+  int n;
+  struct {
+    int row, metric, classify;
+  } col[];
+} row_plan;
+
+/* The catalogue entry of the key at idx of the list at t (a refusal for
+   a key the catalogue does not have: a programming error). */
+static int plan_metric(lua_State *L, int t, lua_Integer i)
+{
+  lua_rawgeti(L, t, i);
+  const char *key = lua_tostring(L, -1);
+  int id = key != NULL ? hd_metric_find(key) : -1;
+  if (id < 0)
+    luaL_error(L, "row_plan: no metric '%s' in the catalogue", key != NULL ? key : "?");
+  lua_pop(L, 1);
+  return id;
+}
+
+/* sim.row_plan(cols, rows, keys [, classes]) -> plan */
+static int l_row_plan(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  int classes = lua_istable(L, 4);
+  lua_Integer n = (lua_Integer)lua_rawlen(L, 1);
+  if (n > 100000)
+    return luaL_error(L, "row_plan: too many columns");
+  row_plan *p = lua_newuserdatauv(L, sizeof *p + (size_t)n * sizeof p->col[0], 1);
+  p->n = (int)n;
+  luaL_setmetatable(L, PLAN_MT);
+  for (lua_Integer i = 1; i <= n; i++) {
+    lua_rawgeti(L, 1, i);
+    luaL_argcheck(L, lua_type(L, -1) == LUA_TSTRING, 1, "column names");
+    lua_pop(L, 1);
+    lua_rawgeti(L, 2, i);
+    p->col[i - 1].row = (int)luaL_checkinteger(L, -1);
+    lua_pop(L, 1);
+    p->col[i - 1].metric = plan_metric(L, 3, i);
+    p->col[i - 1].classify = -1;
+    if (classes) {
+      lua_rawgeti(L, 4, i);
+      int is_class = lua_type(L, -1) == LUA_TSTRING;
+      lua_pop(L, 1);
+      if (is_class)
+        p->col[i - 1].classify = plan_metric(L, 4, i);
+    }
+  }
+  lua_pushvalue(L, 1);
+  lua_setiuservalue(L, -2, 1);
+  return 1;
+}
+
+/* run:fill(rows, plans) (see the file's comment) */
+static int l_fill(lua_State *L)
+{
+  run_ctx *ctx = luaL_checkudata(L, 1, RUN_MT);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  if (!ctx->taken)
+    return luaL_error(L, "run:fill(): wait for the run first");
+  lua_settop(L, 3);
+  lua_newtable(L); /* 4: the cases that failed */
+  lua_Integer n_failed = 0;
+  size_t n = lua_rawlen(L, 2);
+  for (size_t j = 0; j < n && j < ctx->n_run; j++) {
+    const hd_case_result *res = &ctx->cases[j].res;
+    if (res->status != HD_OK) {
+      lua_pushinteger(L, (lua_Integer)j + 1);
+      lua_rawseti(L, 4, ++n_failed);
+      continue;
+    }
+    if (lua_rawgeti(L, 2, (lua_Integer)j + 1) != LUA_TTABLE) {
+      lua_settop(L, 4);
+      continue;
+    }
+    int row = lua_gettop(L);
+    lua_rawgeti(L, 3, (lua_Integer)j + 1);
+    row_plan *p = luaL_checkudata(L, -1, PLAN_MT);
+    lua_getiuservalue(L, -1, 1);
+    int names = lua_gettop(L);
+    lua_pushliteral(L, "ok");
+    lua_setfield(L, row, "status");
+    lua_pushnumber(L, res->cpu_s);
+    lua_setfield(L, row, "cpu_s");
+    for (int c = 0; c < p->n; c++) {
+      int r = p->col[c].row, m = p->col[c].metric, k = p->col[c].classify;
+      if (r < 0 || r >= res->n_rows)
+        return luaL_error(L, "run:fill(): case %d has no result row %d", (int)j + 1, r);
+      double v = hd_case_values(res, r)[m];
+      if (v != v)
+        continue; /* NaN: the metric does not apply, left out */
+      lua_rawgeti(L, names, c + 1);
+      if (k >= 0) {
+        const char *cls = hd_metric_class(k, v);
+        if (cls == NULL) {
+          lua_pop(L, 1);
+          continue;
+        }
+        lua_pushstring(L, cls);
+      } else if (hd_metric_catalogue[m].kind == HD_KIND_COUNT)
+        lua_pushinteger(L, (lua_Integer)v);
+      else
+        lua_pushnumber(L, v);
+      lua_settable(L, row);
+    }
+    lua_settop(L, 4);
+  }
+  return 1;
 }
 
 /* catch_interrupts(on [, grace seconds]) */
@@ -650,12 +824,15 @@ static int l_interrupted(lua_State *L)
 
 static const luaL_Reg run_methods[] = {
   {"wait", l_wait},
+  {"done", l_done},
+  {"fill", l_fill},
   {NULL, NULL},
 };
 
 static const luaL_Reg run_funcs[] = {
   {"run", l_run},
   {"start", l_start},
+  {"row_plan", l_row_plan},
   {"catch_interrupts", l_catch_interrupts},
   {"interrupted", l_interrupted},
   {NULL, NULL},
@@ -673,5 +850,6 @@ void hd_lsim_open_runs(lua_State *L)
      made __gc fail and leak the pool's workspaces) */
   lua_setfield(L, LUA_REGISTRYINDEX, WS_POOL);
   hd_lsim_metatable(L, RUN_MT, run_methods, run_gc);
+  hd_lsim_metatable(L, PLAN_MT, NULL, NULL);
   luaL_setfuncs(L, run_funcs, 0);
 }
