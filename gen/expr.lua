@@ -290,9 +290,9 @@ function M.sub(a, b)
   return new(acc)
 end
 
-function M.mul(a, b)
-  a, b = lift(a), lift(b)
-  local acc = {}
+-- acc += a * b, term by term (exact: the order of the terms does not
+-- change the sum).
+local function add_product(acc, a, b)
   for ma, qa in pairs(a.terms) do
     for mb, qb in pairs(b.terms) do
       local m = mono_mul(ma, mb)
@@ -305,6 +305,11 @@ function M.mul(a, b)
       acc[m] = v
     end
   end
+end
+
+function M.mul(a, b)
+  local acc = {}
+  add_product(acc, lift(a), lift(b))
   return new(acc)
 end
 
@@ -313,20 +318,7 @@ end
 -- exact), without an expression per product.
 function M.sum_products(list)
   local acc = {}
-  for _, ab in ipairs(list) do
-    for ma, qa in pairs(lift(ab[1]).terms) do
-      for mb, qb in pairs(lift(ab[2]).terms) do
-        local m = mono_mul(ma, mb)
-        local v = Q.mul(qa, qb)
-        local old = acc[m]
-        if old then
-          v = Q.add(old, v)
-          if Q.is_zero(v) then v = nil end
-        end
-        acc[m] = v
-      end
-    end
-  end
+  for _, ab in ipairs(list) do add_product(acc, lift(ab[1]), lift(ab[2])) end
   return new(acc)
 end
 
