@@ -30,10 +30,21 @@ PKGS := lua5.4 gsl matio
 PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
 # GSL's linear algebra (the implicit steppers' LU) through OpenBLAS where
-# it is installed (libopenblas-dev; tools/deps.sh installs it), else GSL's
-# own reference CBLAS.  OpenBLAS runs single-threaded (main.c): the cases
-# are the threads.
-BLAS_LIBS := $(shell $(PKG_CONFIG) --libs openblas 2>/dev/null)
+# it is installed, else GSL's own reference CBLAS.  OpenBLAS runs
+# single-threaded (main.c): the cases are the threads.  Its serial build
+# (libopenblas-serial-dev; tools/deps.sh installs it) is linked by its own
+# directory and found there at run time: the default (pthread) build starts
+# a thread server at load time whose thread spins on sched_yield for about
+# 0.1 s of a core in every process, single-threaded or not (make check took
+# 37 s instead of 23 s with it).  Without the serial build, the default one.
+MULTIARCH := $(shell $(CC) -print-multiarch 2>/dev/null)
+OPENBLAS_SERIAL := /usr/lib/$(MULTIARCH)/openblas-serial
+ifneq ($(MULTIARCH),)
+ifneq ($(wildcard $(OPENBLAS_SERIAL)/libopenblas.so),)
+BLAS_LIBS := -L$(OPENBLAS_SERIAL) -Wl,-rpath,$(OPENBLAS_SERIAL) -lopenblas
+endif
+endif
+BLAS_LIBS ?= $(shell $(PKG_CONFIG) --libs openblas 2>/dev/null)
 ifneq ($(BLAS_LIBS),)
 PKG_LIBS := $(filter-out -lgslcblas,$(PKG_LIBS)) $(BLAS_LIBS)
 CPPFLAGS += -DHD_OPENBLAS

@@ -31,6 +31,12 @@ while :; do
   esac
 done
 
+# The references (Octave, SciPy) load Debian's default OpenBLAS, whose
+# thread server spins on a core for about 0.1 s in every process: one
+# thread each (humpdyn links the serial build; see the Makefile).
+OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
+export OPENBLAS_NUM_THREADS
+
 BUILD=${BUILD:-build}
 HUMPDYN=${HUMPDYN:-$BUILD/humpdyn}
 export HUMPDYN

@@ -4,7 +4,7 @@
 # apt-get install -y); otherwise it prints the exact apt-get line and exits 2.
 # On systems without dpkg it checks nothing (install the equivalents).
 set -u
-BUILD="gcc make pkg-config liblua5.4-dev libgsl-dev libmatio-dev libopenblas-dev"
+BUILD="gcc make pkg-config liblua5.4-dev libgsl-dev libmatio-dev libopenblas-serial-dev"
 TEST="$BUILD python3 python3-sympy python3-scipy octave gnuplot-nox chromium libxml2-utils groff-base man-db"
 THESIS="$BUILD gnuplot-nox"
 FUZZ="$BUILD clang libclang-rt-14-dev"
