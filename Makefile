@@ -119,7 +119,8 @@ $(B)/obj/%.o: src/%.c | check-deps
 # weighting filters over the samples, the wheel inputs, the event
 # bisection) are element-wise: -O3 vectorises and inlines them and keeps
 # every element's arithmetic (no -ffast-math, no contraction in ISO C), so
-# the numbers are those of -O2.
+# the numbers are those of -O2.  The hottest of them are also compiled for
+# AVX2 where the CPU has it (src/vector.c, sim_impl.h): the same bits.
 $(B)/obj/rkck.o $(B)/obj/dense.o $(B)/obj/channels.o $(B)/obj/metrics.o $(B)/obj/wheels.o $(B)/obj/events.o: OPT = -O3
 
 $(B)/obj/embedded.o: $(B)/embedded.c

@@ -151,88 +151,100 @@ void sim_channel_jacobian(const sim_channels *cs, const double *y, const double 
    there (the input's derivatives jump at a piece boundary, and a cubic
    across it would smooth the kink out).  Over each piece the filter is
    solved exactly (src/discretise.c), in modal form: z' = p z + a per mode,
-   two modes at a time in one 2-double vector (GCC's vector extension; the
-   modes are independent, and the sums over them run in a fixed order, so
-   the numbers do not depend on the machine).  The quadratures of y^2 and
+   four modes at a time in one 4-double vector (GCC's vector extension: one
+   AVX2 operation, or two SSE2 ones in the baseline clone; the modes are
+   independent, and the sums over them run in a fixed order, so the
+   numbers do not depend on the machine).  The quadratures of y^2 and
    y^4 are exact for the cubics through their values and derivatives (the
    trapezoid with its end corrections), the running mean of y^2 the
    one-pole filter solved the same way. */
 typedef double v2d __attribute__((vector_size(16)));
+typedef double v4d __attribute__((vector_size(32)));
 #define HD_INLINE __attribute__((always_inline)) inline
 
-enum { MAXP = HD_WEIGHTING_MAX_ORDER / 2 };
+enum { MAXQ = (HD_WEIGHTING_MAX_ORDER + 3) / 4 };
 
-static inline v2d load2(const double *p)
-{
-  v2d v;
-  memcpy(&v, p, sizeof v);
-  return v;
-}
+/* Four modes from p (a macro, not a function: a 32-byte vector passed by
+   value would change the baseline ABI). */
+#define LOAD4(dst, p) memcpy(&(dst), (p), sizeof(v4d))
 
 /* A filter's modes over one interval: z <- E z + W0 a0 + W1 j0 + W2 a1 +
-   W3 j1 (np pairs of modes). */
+   W3 j1, four modes per vector (nq of them; modes past n_modes are null:
+   hd_filter_step holds zeros there).  np = the pairs of modes the output
+   sums over (an odd count ends on a null mode). */
 typedef struct mode_weights {
-  int np;
-  v2d Er[MAXP], Ei[MAXP], Wr[4][MAXP], Wi[4][MAXP];
+  int nq, np;
+  v4d Er[MAXQ], Ei[MAXQ], Wr[4][MAXQ], Wi[4][MAXQ];
 } mode_weights;
 
 /* A channel's filter in modal form, its state and output weights. */
 typedef struct modal_filter {
   const hd_filter_step *fs;
-  int np;
-  v2d gr[MAXP], gi[MAXP], hr[MAXP], hi[MAXP];
-  v2d zr[MAXP], zi[MAXP];
+  int nq, np;
+  v4d gr[MAXQ], gi[MAXQ], hr[MAXQ], hi[MAXQ];
+  v4d zr[MAXQ], zi[MAXQ];
   mode_weights dt; /* over the sample interval */
 } modal_filter;
 
 static void weights_of_step(const hd_filter_step *fs, mode_weights *w)
 {
-  w->np = (fs->n_modes + 1) / 2;
-  for (int q = 0; q < w->np; q++) {
-    /* hd_filter_step holds zeros past n_modes: an odd count gets a null mode */
-    w->Er[q] = load2(fs->Er + 2 * q), w->Ei[q] = load2(fs->Ei + 2 * q);
+  w->nq = (fs->n_modes + 3) / 4, w->np = (fs->n_modes + 1) / 2;
+  for (int q = 0; q < w->nq; q++) {
+    LOAD4(w->Er[q], fs->Er + 4 * q), LOAD4(w->Ei[q], fs->Ei + 4 * q);
     for (int k = 0; k < 4; k++)
-      w->Wr[k][q] = load2(fs->Wr[k] + 2 * q), w->Wi[k][q] = load2(fs->Wi[k] + 2 * q);
+      LOAD4(w->Wr[k][q], fs->Wr[k] + 4 * q), LOAD4(w->Wi[k][q], fs->Wi[k] + 4 * q);
   }
 }
 
 /* The weights over an interval h other than the sample interval. */
 static void weights_over(const hd_filter_step *fs, double h, mode_weights *w)
 {
-  double E[HD_WEIGHTING_MAX_ORDER + 1][2] = {{0}}, W[HD_WEIGHTING_MAX_ORDER + 1][4][2] = {{{0}}};
+  double E[4 * MAXQ][2] = {{0}}, W[4 * MAXQ][4][2] = {{{0}}};
   for (int i = 0; i < fs->n_modes; i++)
     hd_mode_weights(fs->pr[i], fs->pi[i], h, E[i], W[i]);
-  w->np = (fs->n_modes + 1) / 2;
-  for (int q = 0; q < w->np; q++) {
-    w->Er[q] = (v2d){E[2 * q][0], E[2 * q + 1][0]}, w->Ei[q] = (v2d){E[2 * q][1], E[2 * q + 1][1]};
+  w->nq = (fs->n_modes + 3) / 4, w->np = (fs->n_modes + 1) / 2;
+  for (int q = 0; q < w->nq; q++) {
+    const int m = 4 * q;
+    w->Er[q] = (v4d){E[m][0], E[m + 1][0], E[m + 2][0], E[m + 3][0]};
+    w->Ei[q] = (v4d){E[m][1], E[m + 1][1], E[m + 2][1], E[m + 3][1]};
     for (int k = 0; k < 4; k++) {
-      w->Wr[k][q] = (v2d){W[2 * q][k][0], W[2 * q + 1][k][0]};
-      w->Wi[k][q] = (v2d){W[2 * q][k][1], W[2 * q + 1][k][1]};
+      w->Wr[k][q] = (v4d){W[m][k][0], W[m + 1][k][0], W[m + 2][k][0], W[m + 3][k][0]};
+      w->Wi[k][q] = (v4d){W[m][k][1], W[m + 1][k][1], W[m + 2][k][1], W[m + 3][k][1]};
     }
   }
 }
 
-/* A modal filter at rest: its pole pairs and residues loaded two modes per
-   vector, its states zero, and the weights of one sample interval. */
+/* A modal filter at rest: its pole pairs and residues loaded four modes
+   per vector, its states zero, and the weights of one sample interval. */
 static HD_INLINE void modal_init(modal_filter *mf, const hd_filter_step *fs)
 {
   mf->fs = fs;
-  mf->np = (fs->n_modes + 1) / 2;
-  for (int q = 0; q < mf->np; q++) {
-    mf->gr[q] = load2(fs->gr + 2 * q), mf->gi[q] = load2(fs->gi + 2 * q);
-    mf->hr[q] = load2(fs->hr + 2 * q), mf->hi[q] = load2(fs->hi_ + 2 * q);
-    mf->zr[q] = mf->zi[q] = (v2d){0.0, 0.0};
+  mf->nq = (fs->n_modes + 3) / 4, mf->np = (fs->n_modes + 1) / 2;
+  for (int q = 0; q < mf->nq; q++) {
+    LOAD4(mf->gr[q], fs->gr + 4 * q), LOAD4(mf->gi[q], fs->gi + 4 * q);
+    LOAD4(mf->hr[q], fs->hr + 4 * q), LOAD4(mf->hi[q], fs->hi_ + 4 * q);
+    mf->zr[q] = mf->zi[q] = (v4d){0.0, 0.0, 0.0, 0.0};
   }
   weights_of_step(fs, &mf->dt);
 }
 
-/* y and y' now, for input a and jerk j. */
+/* The lower and the upper pair of modes of a vector (macros, as LOAD4). */
+#define LOWER2(x) ((v2d){(x)[0], (x)[1]})
+#define UPPER2(x) ((v2d){(x)[2], (x)[3]})
+
+/* y and y' now, for input a and jerk j.  The terms per mode are computed
+   four at a time; they are summed as pairs of modes in the order 0-1,
+   2-3, 4-5, ... (then the two lanes), the order the numbers were checked
+   in, and only over the np pairs (not a quad's null padding). */
 static HD_INLINE void modal_output(const modal_filter *mf, double a, double j, double *y, double *yd)
 {
   v2d ys = {0.0, 0.0}, yds = {0.0, 0.0};
-  for (int q = 0; q < mf->np; q++) {
-    ys += mf->gr[q] * mf->zr[q] - mf->gi[q] * mf->zi[q];
-    yds += mf->hr[q] * mf->zr[q] - mf->hi[q] * mf->zi[q];
+  for (int q = 0; q < mf->nq; q++) {
+    v4d t = mf->gr[q] * mf->zr[q] - mf->gi[q] * mf->zi[q];
+    v4d td = mf->hr[q] * mf->zr[q] - mf->hi[q] * mf->zi[q];
+    ys += LOWER2(t), yds += LOWER2(td);
+    if (2 * q + 1 < mf->np)
+      ys += UPPER2(t), yds += UPPER2(td);
   }
   *y = mf->fs->D * a + (ys[0] + ys[1]);
   *yd = mf->fs->CB * a + mf->fs->D * j + (yds[0] + yds[1]);
@@ -240,14 +252,14 @@ static HD_INLINE void modal_output(const modal_filter *mf, double a, double j, d
 
 /* One sample interval of every mode: z <- E z + W (a0, j0, a1, j1), the
    exact response of each first-order mode to the cubic Hermite input
-   (value and jerk at both ends), two modes per vector. */
+   (value and jerk at both ends), four modes per vector. */
 static HD_INLINE void modal_advance(modal_filter *mf, const mode_weights *w, double a0, double j0, double a1, double j1)
 {
-  v2d va = {a0, a0}, vj = {j0, j0}, va1 = {a1, a1}, vj1 = {j1, j1};
-  for (int q = 0; q < w->np; q++) {
-    v2d fr = w->Wr[0][q] * va + w->Wr[1][q] * vj + w->Wr[2][q] * va1 + w->Wr[3][q] * vj1;
-    v2d fi = w->Wi[0][q] * va + w->Wi[1][q] * vj + w->Wi[2][q] * va1 + w->Wi[3][q] * vj1;
-    v2d r = w->Er[q] * mf->zr[q] - w->Ei[q] * mf->zi[q] + fr;
+  v4d va = {a0, a0, a0, a0}, vj = {j0, j0, j0, j0}, va1 = {a1, a1, a1, a1}, vj1 = {j1, j1, j1, j1};
+  for (int q = 0; q < w->nq; q++) {
+    v4d fr = w->Wr[0][q] * va + w->Wr[1][q] * vj + w->Wr[2][q] * va1 + w->Wr[3][q] * vj1;
+    v4d fi = w->Wi[0][q] * va + w->Wi[1][q] * vj + w->Wi[2][q] * va1 + w->Wi[3][q] * vj1;
+    v4d r = w->Er[q] * mf->zr[q] - w->Ei[q] * mf->zi[q] + fr;
     mf->zi[q] = w->Er[q] * mf->zi[q] + w->Ei[q] * mf->zr[q] + fi;
     mf->zr[q] = r;
   }
@@ -454,8 +466,8 @@ static HD_INLINE void weigh_kind(int kind, int quad, int ng, const int *idx, int
 /* Weigh a group of channels that share a filter, by the filter's kind:
    none (the quadratures only), modal (with or without quadratures) or the
    state-space form of a repeated pole. */
-static void weigh_group(int quad, int ng, const int *idx, int nc, const hd_filter_step *fs, double *chan, size_t n,
-                        double dt, const double *brk, size_t n_brk)
+static HD_KERNEL void weigh_group(int quad, int ng, const int *idx, int nc, const hd_filter_step *fs, double *chan,
+                                  size_t n, double dt, const double *brk, size_t n_brk)
 {
   if (fs == NULL || fs->order == 0)
     weigh_kind(0, quad, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
@@ -465,6 +477,27 @@ static void weigh_group(int quad, int ng, const int *idx, int nc, const hd_filte
     weigh_kind(1, 0, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
   else
     weigh_kind(2, quad, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
+}
+
+#if HD_HAVE_AVX2
+HD_TARGET_AVX2 static void weigh_group_avx2(int quad, int ng, const int *idx, int nc, const hd_filter_step *fs,
+                                            double *chan, size_t n, double dt, const double *brk, size_t n_brk)
+{
+  weigh_group(quad, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
+}
+#endif
+
+/* weigh_group by the vector kernels that run (sim_impl.h) */
+static void weigh(int quad, int ng, const int *idx, int nc, const hd_filter_step *fs, double *chan, size_t n,
+                  double dt, const double *brk, size_t n_brk)
+{
+#if HD_HAVE_AVX2
+  if (sim_vector_avx2()) {
+    weigh_group_avx2(quad, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
+    return;
+  }
+#endif
+  weigh_group(quad, ng, idx, nc, fs, chan, n, dt, brk, n_brk);
 }
 
 hd_status sim_weigh_samples(const hd_case *c, hd_result *r, hd_filter_step *steps, const double *brk, size_t n_brk)
@@ -498,7 +531,7 @@ hd_status sim_weigh_samples(const hd_case *c, hd_result *r, hd_filter_step *step
       const hd_filter *f = c->channels[k].filter;
       if (f != NULL && hd_filter_discretise(f, dt, 1, &steps[k]) != HD_OK)
         return HD_ENUMERIC;
-      weigh_group(c->channels[k].quadratures, 1, &k, nc, f != NULL ? &steps[k] : NULL, r->chan, n, dt, brk, n_brk);
+      weigh(c->channels[k].quadratures, 1, &k, nc, f != NULL ? &steps[k] : NULL, r->chan, n, dt, brk, n_brk);
       continue;
     }
     if (done[k])
@@ -507,7 +540,7 @@ hd_status sim_weigh_samples(const hd_case *c, hd_result *r, hd_filter_step *step
     for (int i = k; i < nc && i < 64 && ng < MAXG; i++)
       if (!done[i] && fs_of[i] == fs && c->channels[i].quadratures == c->channels[k].quadratures)
         idx[ng++] = i, done[i] = 1;
-    weigh_group(c->channels[k].quadratures, ng, idx, nc, fs, r->chan, n, dt, brk, n_brk);
+    weigh(c->channels[k].quadratures, ng, idx, nc, fs, r->chan, n, dt, brk, n_brk);
   }
   return HD_OK;
 }

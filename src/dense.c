@@ -107,9 +107,11 @@ void sim_record(sampler *sp, size_t k, double t, const double *y, const double *
    finite (a point input's vertical face) the cubic through (y, y') is used.
    The common case, every second derivative finite (`finite`, as
    sim_finite_pair says once per step), is one loop the compiler can
-   vectorise (the arithmetic per element is the same). */
-void sim_interpolate(int n, double ta, double tb, double t, const double *y0, const double *f0, const double *a0,
-                     const double *y1, const double *f1, const double *a1, int finite, double *out)
+   vectorise (the arithmetic per element is the same).  The body of
+   sim_interpolate's two callers (sim_impl.h, HD_KERNEL). */
+static HD_KERNEL void interpolate(int n, double ta, double tb, double t, const double *y0, const double *f0,
+                                  const double *a0, const double *y1, const double *f1, const double *a1,
+                                  int finite, double *out)
 {
   double h = tb - ta;
   double u = (t - ta) / h, u2 = u * u, u3 = u2 * u, u4 = u3 * u, u5 = u4 * u;
@@ -131,13 +133,45 @@ void sim_interpolate(int n, double ta, double tb, double t, const double *y0, co
   }
 }
 
-/* Whether every second derivative at both ends of a step is finite. */
+#if HD_HAVE_AVX2
+HD_TARGET_AVX2 static void interpolate_avx2(int n, double ta, double tb, double t, const double *y0,
+                                            const double *f0, const double *a0, const double *y1,
+                                            const double *f1, const double *a1, int finite, double *out)
+{
+  interpolate(n, ta, tb, t, y0, f0, a0, y1, f1, a1, finite, out);
+}
+#endif
+
+void sim_interpolate(int n, double ta, double tb, double t, const double *y0, const double *f0, const double *a0,
+                     const double *y1, const double *f1, const double *a1, int finite, double *out)
+{
+#if HD_HAVE_AVX2
+  if (sim_vector_avx2()) {
+    interpolate_avx2(n, ta, tb, t, y0, f0, a0, y1, f1, a1, finite, out);
+    return;
+  }
+#endif
+  interpolate(n, ta, tb, t, y0, f0, a0, y1, f1, a1, finite, out);
+}
+
+/* Whether every second derivative at both ends of a step is finite.  (Not
+   one of the vector clones: a1 was just stored element by element, and
+   wide loads of it would wait for the stores to drain.) */
 int sim_finite_pair(int n, const double *a0, const double *a1)
 {
   int finite = 1;
   for (int i = 0; i < n; i++)
     finite &= isfinite(a0[i]) && isfinite(a1[i]);
   return finite;
+}
+
+/* Whether every element of y is finite (scalar, as sim_finite_pair). */
+int sim_all_finite(int n, const double *y)
+{
+  for (int i = 0; i < n; i++)
+    if (!isfinite(y[i]))
+      return 0;
+  return 1;
 }
 
 /* The projections of a step's ends on each channel's coefficients, for

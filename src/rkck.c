@@ -33,9 +33,11 @@ static const double ec1 = 37.0 / 378.0 - 2825.0 / 27648.0, ec3 = 250.0 / 621.0 -
 
 /* One step of size h from (t, y) with k1 = f(t, y): the new state into
    yout, the error estimate into yerr.  k holds five stage derivatives and
-   a stage state (6 n doubles). */
-void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, const double *restrict k1,
-                   double *restrict yout, double *restrict yerr, double *restrict k)
+   a stage state (6 n doubles).  The body of sim_rkck_step's two callers
+   (sim_impl.h, HD_KERNEL). */
+static HD_KERNEL void rkck_step(sim_ctx *s, double t, double h, const double *restrict y,
+                                const double *restrict k1, double *restrict yout, double *restrict yerr,
+                                double *restrict k)
 {
   int n = s->n_state;
   double *restrict k2 = k, *restrict k3 = k + n, *restrict k4 = k + 2 * n, *restrict k5 = k + 3 * n;
@@ -62,6 +64,50 @@ void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, con
   }
 }
 
+#if HD_HAVE_AVX2
+HD_TARGET_AVX2 static void rkck_step_avx2(sim_ctx *s, double t, double h, const double *restrict y,
+                                          const double *restrict k1, double *restrict yout,
+                                          double *restrict yerr, double *restrict k)
+{
+  rkck_step(s, t, h, y, k1, yout, yerr, k);
+}
+#endif
+
+void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, const double *restrict k1,
+                   double *restrict yout, double *restrict yerr, double *restrict k)
+{
+#if HD_HAVE_AVX2
+  if (sim_vector_avx2()) {
+    rkck_step_avx2(s, t, h, y, k1, yout, yerr, k);
+    return;
+  }
+#endif
+  rkck_step(s, t, h, y, k1, yout, yerr, k);
+}
+
+/* The largest ratio of the error to its tolerance, in GSL's arithmetic
+   (the body of the step-size rule's two callers). */
+static HD_KERNEL double error_ratio(int n, double atol, double rtol, const double *y, const double *yerr,
+                                    const double *yp, double h_old)
+{
+  const double a_y = 1.0, a_dydt = 0.0;
+  double rmax = DBL_MIN;
+  for (int i = 0; i < n; i++) {
+    const double D0 = rtol * (a_y * fabs(y[i]) + a_dydt * fabs(h_old * yp[i])) + atol;
+    const double r = fabs(yerr[i]) / fabs(D0);
+    rmax = r > rmax ? r : rmax;
+  }
+  return rmax;
+}
+
+#if HD_HAVE_AVX2
+HD_TARGET_AVX2 static double error_ratio_avx2(int n, double atol, double rtol, const double *y, const double *yerr,
+                                              const double *yp, double h_old)
+{
+  return error_ratio(n, atol, rtol, y, yerr, yp, h_old);
+}
+#endif
+
 /* The step-size rule of GSL's standard control for a method of order ord
    (5 for Cash-Karp): the largest ratio of the error to rtol |y| + atol
    decides; returns GSL_ODEIV_HADJ_DEC (the step is rejected, *h is the
@@ -70,13 +116,13 @@ void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, con
 int sim_std_hadjust(int n, unsigned ord, double atol, double rtol, const double *y, const double *yerr,
                     const double *yp, double *h)
 {
-  const double a_y = 1.0, a_dydt = 0.0, S = 0.9, h_old = *h;
-  double rmax = DBL_MIN;
-  for (int i = 0; i < n; i++) {
-    const double D0 = rtol * (a_y * fabs(y[i]) + a_dydt * fabs(h_old * yp[i])) + atol;
-    const double r = fabs(yerr[i]) / fabs(D0);
-    rmax = r > rmax ? r : rmax;
-  }
+  const double S = 0.9, h_old = *h;
+#if HD_HAVE_AVX2
+  double rmax = sim_vector_avx2() ? error_ratio_avx2(n, atol, rtol, y, yerr, yp, h_old)
+                                  : error_ratio(n, atol, rtol, y, yerr, yp, h_old);
+#else
+  double rmax = error_ratio(n, atol, rtol, y, yerr, yp, h_old);
+#endif
   if (rmax > 1.1) {
     double r = S / pow(rmax, 1.0 / ord);
     if (r < 0.2)

@@ -11,6 +11,9 @@
 **     states integrated with the model (solver.channel_states) at a tight
 **     tolerance, over the exact tyre envelope and over the thesis input
 **     (whose jumps the breakpoints split).
+**   - The vector kernels (sim_impl.h): a case's samples and channels the
+**     same to the bit with the AVX2 ones and with the baseline ones (where
+**     the CPU has AVX2; else only the baseline ones exist).
 */
 #include <complex.h>
 #include <math.h>
@@ -23,6 +26,7 @@
 #include "humpdyn/case.h"
 #include "humpdyn/envelope.h"
 #include "humpdyn/weighting.h"
+#include "sim_impl.h"
 #include "tap.h"
 
 extern const hd_model_type hd_model_full_car_8dof, hd_model_quarter_car;
@@ -212,6 +216,50 @@ static void check_weighting(const char *what, const hd_road *road, double kmh, d
   hd_case_result_free(&b);
 }
 
+/* Whether two arrays of n doubles hold the same bits. */
+static int same_bits(const double *a, const double *b, size_t n)
+{
+  return (a == NULL && b == NULL) || (a != NULL && b != NULL && memcmp(a, b, n * sizeof *a) == 0);
+}
+
+/* A case's samples, its outputs and its channels (Wk and the lumbar
+   filter in modal form, Wm in state-space form, on the driver and the
+   body) with the AVX2 kernels and with the baseline ones: the same bits. */
+static void check_vector_kernels(const char *what, const hd_road *road, double kmh, double t_end, size_t n)
+{
+  const hd_model_type *T = &hd_model_full_car_8dof;
+  hd_filter wk, lumbar, wm;
+  hd_weighting_filter("Wk", &wk);
+  hd_weighting_filter("ISO2631-5", &lumbar);
+  hd_weighting_filter("Wm", &wm);
+  double cd[8] = {0}, cb[8] = {0};
+  cd[4] = 1.0, cb[5] = 1.0;
+  int od = output_index(T, "a_driver"), ob = output_index(T, "a_body");
+  hd_channel ch[6] = {{od, cd, &wk, 1, 0},     {od, cd, &lumbar, 0, 0}, {ob, cb, &wk, 1, 0},
+                      {ob, cb, &lumbar, 0, 0}, {od, cd, &wm, 1, 0},     {ob, cb, &wm, 0, 0}};
+  hd_model m;
+  hd_model_init(&m, T, NULL, NULL);
+  hd_case c = {&m, road, kmh / 3.6, t_end, n, {0}, 0, ch, 6};
+  hd_solver_default(&c.solver);
+  hd_result r[2];
+  hd_status st[2];
+  for (int v = 0; v < 2; v++) {
+    sim_vector_force(v);
+    st[v] = hd_simulate(&c, &r[v]);
+  }
+  sim_vector_force(-1);
+  size_t ns = r[0].n_samples;
+  int same = st[0] == HD_OK && st[1] == HD_OK && ns == r[1].n_samples && r[0].n_steps == r[1].n_steps &&
+             r[0].n_rhs == r[1].n_rhs && same_bits(r[0].t, r[1].t, ns) &&
+             same_bits(r[0].out, r[1].out, ns * (size_t)T->n_output) &&
+             same_bits(r[0].chan, r[1].chan, ns * 6 * HD_CH_COUNT);
+  tap_ok(same, "%s, %g km/h: the same samples, outputs and channels to the bit with the %s vector kernels and the "
+         "baseline ones (%ld steps)", what, kmh, sim_vector_avx2() ? "AVX2" : "(absent) AVX2", r[0].n_steps);
+  hd_result_free(&r[0]);
+  hd_result_free(&r[1]);
+  hd_model_free(&m);
+}
+
 /* A standards case at the default tolerance against rk8pd at 1e-12
    (the filters integrated with it): the thesis's metrics of the outputs and
    the weighted ones within what the integrator's tolerance gives. */
@@ -304,6 +352,7 @@ int main(void)
   /* the weighting on the samples: over the thesis input, which jumps at
      every hump edge, and over a rigid tyre's envelope of 5 humps of 10 cm,
      whose curvature jumps where the contact moves from road to hump */
+  check_vector_kernels("the thesis input, 10 humps at 2 S_cr", &road, 20, 6.0, 6001);
   check_weighting("the thesis input, 10 humps at 2 S_cr", &road, 20, 6.0, 6001, 2e-6);
   check_weighting("the thesis input, 10 humps at 2 S_cr", &road, 90, 3.0, 3001, 2e-6);
   hd_profile surface;
@@ -322,6 +371,8 @@ int main(void)
   hd_envelope_build(&surface, 0.381, 1e-9, &env.track[1], &err);
   hd_road_align(&env);
   tap_ok(es == HD_OK, "the envelope of 5 humps for R = 0.381 m (%zu pieces, error bound %.1e m)", env.track[0].n, err);
+  check_vector_kernels("the envelope of 5 humps", &env, 20, 5.0, 5001);
+  check_vector_kernels("the envelope of 5 humps", &env, 92, 3.0, 3001);
   check_weighting("the envelope of 5 humps", &env, 20, 5.0, 5001, 2e-6);
   check_weighting("the envelope of 5 humps", &env, 92, 3.0, 3001, 2e-6);
   check_accuracy(&env, 20, 5.0, 5001);
