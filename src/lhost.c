@@ -25,6 +25,9 @@
 **   host.same_lists(lists) -> whether every list of lists has the first's
 **     length (#) and elements (==, so a NaN is not its own equal): the
 **     report's charts whose series share their x values
+**   host.new_keys(rows, a, b) -> the keys of the rows (as ipairs and pairs
+**     give them) that are keys of neither set a nor set b, each once: a
+**     study's columns beyond the varied ones
 **   host.json_numbers(list, n) -> "[v1,...,vn]": the report's chart data, a
 **     number to 7 significant digits (%.7g), anything else (a hole, a
 **     text, NaN, an infinity) null (report.lua's rule, tens of thousands
@@ -320,6 +323,42 @@ static int l_rows(lua_State *L)
   return 1;
 }
 
+/* new_keys(rows, a, b) -> list (see the file's comment). */
+static int l_new_keys(lua_State *L)
+{
+  luaL_checktype(L, 1, LUA_TTABLE);
+  luaL_checktype(L, 2, LUA_TTABLE);
+  luaL_checktype(L, 3, LUA_TTABLE);
+  lua_settop(L, 3);
+  lua_newtable(L); /* 4: the keys found */
+  lua_newtable(L); /* 5: their list */
+  lua_Integer n = 0;
+  for (lua_Integer r = 1; lua_geti(L, 1, r) != LUA_TNIL; r++) {
+    luaL_checktype(L, -1, LUA_TTABLE);
+    int row = lua_gettop(L);
+    lua_pushnil(L);
+    while (lua_next(L, row) != 0) {
+      lua_pop(L, 1);
+      int known = 0;
+      for (int set = 2; !known && set <= 4; set++) {
+        lua_pushvalue(L, -1);
+        known = lua_rawget(L, set) != LUA_TNIL;
+        lua_pop(L, 1);
+      }
+      if (!known) {
+        lua_pushvalue(L, -1);
+        lua_pushboolean(L, 1);
+        lua_rawset(L, 4);
+        lua_pushvalue(L, -1);
+        lua_rawseti(L, 5, ++n);
+      }
+    }
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1); /* the nil that ended the rows */
+  return 1;
+}
+
 /* same_lists(lists) -> boolean (see the file's comment). */
 static int l_same_lists(lua_State *L)
 {
@@ -562,6 +601,7 @@ static const luaL_Reg host_funcs[] = {
   {"json_numbers", l_json_numbers},
   {"columns", l_columns},
   {"same_lists", l_same_lists},
+  {"new_keys", l_new_keys},
   {"rows", l_rows},
   {"embedded", l_embedded},
   {"embedded_names", l_embedded_names},

@@ -119,6 +119,8 @@ end
 
 -- The overrides of a case without set.
 local NO_SET = {}
+-- The fields of a row that are no columns of their own (status is last).
+local NOT_COLUMNS = { case = true, status = true, cpu_s = true }
 
 local function value_of(field, c, default)
   if type(field) == "function" then return field(c) end
@@ -841,14 +843,8 @@ function M.run_cases(ctx, spec)
   local function add(k) if not seen[k] then seen[k] = true; cols[#cols + 1] = k end end
   for _, n in ipairs(vary_names) do add(n) end
   add("speed_kmh")
-  local extra = {}
-  for _, r in ipairs(rows) do
-    for k in pairs(r) do
-      if not seen[k] and k ~= "case" and k ~= "status" and k ~= "cpu_s" then extra[k] = true end
-    end
-  end
-  local ex = {}
-  for k in pairs(extra) do ex[#ex + 1] = k end
+  -- the rows' other keys (metrics, contacts, the case's own), sorted
+  local ex = host.new_keys(rows, seen, NOT_COLUMNS)
   table.sort(ex)
   for _, k in ipairs(ex) do add(k) end
   add("status")

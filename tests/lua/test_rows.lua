@@ -108,6 +108,30 @@ local cases_ = { {}, { a }, { a, b }, { a, b, c }, { a, d }, { d, a }, { e }, { 
 local all = true
 for _, l in ipairs(cases_) do all = all and host.same_lists(l) == ref_same(l) end
 T.ok(all, "same_lists as report.lua's loop: equal lists, a last digit apart, a shorter one, NaN, 1 and 1.0")
+
+-- host.new_keys: a study's columns beyond the varied ones, as study.lua
+-- found them in Lua (every row's keys that neither set has, once)
+do
+  local seen, skip = { speed = true, speed_kmh = true }, { case = true, status = true, cpu_s = true }
+  local names = { "speed", "speed_kmh", "case", "status", "cpu_s", "vdv_driver", "amax_body", "liftoffs_FR", 3, "x y" }
+  local krows = {}
+  for r = 1, 300 do
+    local row = {}
+    for _, k in ipairs(names) do if rand(3) > 1 then row[k] = r end end
+    krows[r] = row
+  end
+  local want = {}
+  for _, r in ipairs(krows) do
+    for k in pairs(r) do
+      if not seen[k] and k ~= "case" and k ~= "status" and k ~= "cpu_s" then want[k] = true end
+    end
+  end
+  local got, ok = host.new_keys(krows, seen, skip), true
+  local once = {}
+  for _, k in ipairs(got) do ok = ok and want[k] and not once[k]; once[k] = true end
+  for k in pairs(want) do ok = ok and once[k] end
+  T.ok(ok and #got > 0, "new_keys finds the keys the Lua loop found, each once")
+end
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
 T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
 
