@@ -4,19 +4,19 @@
 -- digits, and a text holding a comma, a quote or a newline is quoted.
 
 local M = {}
-local host = require "hd.host"
+local rowtext = require "hd.rows"
 
 -- rows: list of lists in header order.  The rows' text is made in C
--- (hd.host.rows: the reproduction writes tens of thousands of numbers;
+-- (hd.rows.text: the reproduction writes tens of thousands of numbers;
 -- tests/lua/test_rows.lua checks it against these rules written in Lua).
 function M.format(header, rows)
-  return table.concat(header, ",") .. "\n" .. host.rows(rows, #header, "csv")
+  return table.concat(header, ",") .. "\n" .. rowtext.text(rows, #header, "csv")
 end
 
 -- The same of rows that are tables by name: each row's fields
 -- row[names[1]], ..., row[names[#header]].
 function M.format_named(header, rows, names)
-  return table.concat(header, ",") .. "\n" .. host.rows(rows, #header, "csv", names)
+  return table.concat(header, ",") .. "\n" .. rowtext.text(rows, #header, "csv", names)
 end
 
 -- Parse CSV text into header and rows of strings (no quoted newlines).

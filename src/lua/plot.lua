@@ -40,13 +40,13 @@ local quote = esc.gnuplot
 
 -- A data block: its header, then each row's fields (nil and NaN as NaN,
 -- numbers %.10g, texts with white space, control characters and # as _),
--- made in C (hd.host.rows); b.rows a list of rows, or b.columns a list of
--- columns of b.n rows each (hd.host.columns).
+-- made in C (hd.rows.text); b.rows a list of rows, or b.columns a list of
+-- columns of b.n rows each (hd.rows.columns).
 local function data_text(b)
   local h = {}
   for i, c in ipairs(b.header) do h[i] = (tostring(c):gsub("[%c%s]", "_")) end
-  local host = require "hd.host"
-  local text = b.columns and host.columns(b.columns, b.n, "dat") or host.rows(b.rows, #b.header, "dat")
+  local rowtext = require "hd.rows"
+  local text = b.columns and rowtext.columns(b.columns, b.n, "dat") or rowtext.text(b.rows, #b.header, "dat")
   return "# " .. table.concat(h, " ") .. "\n" .. text
 end
 

@@ -25,6 +25,7 @@
 -- figure_html below), with the SVG as the static and print fallback.
 
 local host = require "hd.host"
+local rowtext = require "hd.rows"
 local verdict = require "hd.verdict"
 local csvmod = require "hd.csv"
 local escape = require "hd.escape"
@@ -141,8 +142,8 @@ local function jnum(v)
   return string.format("%.7g", v)
 end
 
--- A list of n numbers as jnum writes each, in C (host.json_numbers).
-local function jlist(list, n) return host.json_numbers(list, n) end
+-- A list of n numbers as jnum writes each, in C (hd.rows.json_numbers).
+local function jlist(list, n) return rowtext.json_numbers(list, n) end
 
 -- The chart's JSON; series that share their x values (a sweep's speeds)
 -- carry them once, as the figure's "x".
@@ -150,7 +151,7 @@ local function chart_json(c)
   local x0 = c.series[1] and c.series[1].x
   local xs = {}
   for i, s in ipairs(c.series) do xs[i] = s.x end
-  local shared = host.same_lists(xs) -- (in C: the series' x lists, element by element)
+  local shared = rowtext.same_lists(xs) -- (in C: the series' x lists, element by element)
   local series = {}
   for i, s in ipairs(c.series) do
     local n = math.max(#s.x, #s.y)

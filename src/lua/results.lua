@@ -4,7 +4,7 @@
 --   matched to 12 significant digits), res:column(name), res:unique(name),
 --   res:count().
 
-local host = require "hd.host"
+local rowtext = require "hd.rows"
 
 local M = {}
 
@@ -35,7 +35,7 @@ end
 
 -- The rows with the value of a field in cond, for every field, in order
 -- (in Lua: cond with a metatable, or keys that are not all strings; the
--- same index and keys as hd.host.where's).
+-- same index and keys as hd.rows.where's).
 local function where_lua(self, cond)
   local names = {}
   for k in pairs(cond) do names[#names + 1] = k end
@@ -62,9 +62,9 @@ end
 
 -- Rows matching every field of cond, in order.  An index per set of
 -- field names is built on first use, so repeated lookups cost O(1)
--- (in C: hd.host.where).
+-- (in C: hd.rows.where).
 function Results:where(cond)
-  local list = type(cond) == "table" and getmetatable(cond) == nil and host.where(self, cond)
+  local list = type(cond) == "table" and getmetatable(cond) == nil and rowtext.where(self, cond)
   if list == false then list = where_lua(self, cond) end
   return results(list or {}, self.columns, self.units)
 end

@@ -37,6 +37,7 @@
 -- Cases run in C on the -j threads; the rows do not depend on -j.
 
 local host = require "hd.host"
+local rowtext = require "hd.rows"
 local sys = require "hd.os"
 local sim = require "hd.sim"
 local sandbox = require "gen.sandbox"
@@ -844,7 +845,7 @@ function M.run_cases(ctx, spec)
   for _, n in ipairs(vary_names) do add(n) end
   add("speed_kmh")
   -- the rows' other keys (metrics, contacts, the case's own), sorted
-  local ex = host.new_keys(rows, seen, NOT_COLUMNS)
+  local ex = rowtext.new_keys(rows, seen, NOT_COLUMNS)
   table.sort(ex)
   for _, k in ipairs(ex) do add(k) end
   add("status")

@@ -1,9 +1,9 @@
--- tests/lua/test_rows.lua: hd.host.rows, the C formatter of CSV rows
+-- tests/lua/test_rows.lua: hd.rows.text, the C formatter of CSV rows
 -- (hd.csv) and gnuplot data blocks (hd.plot), against the rules written
 -- in Lua (what both modules did before it): every kind of value, holes,
 -- rows shorter and longer than the header, texts to quote or to join.
 local T = require "testlib"
-local host = require "hd.host"
+local rowtext = require "hd.rows"
 local csv = require "hd.csv"
 
 local function csv_field(v)
@@ -51,12 +51,12 @@ for r = 1, 400 do
 end
 rows[#rows + 1] = {} -- an empty row
 for _, n in ipairs({ 0, 1, 5, 7, 9 }) do
-  T.eq(host.rows(rows, n, "csv"), reference(rows, n, csv_field, ","),
+  T.eq(rowtext.text(rows, n, "csv"), reference(rows, n, csv_field, ","),
     string.format("CSV rows of %d fields as the Lua rules write them", n))
-  T.eq(host.rows(rows, n, "dat"), reference(rows, n, dat_field, " "),
+  T.eq(rowtext.text(rows, n, "dat"), reference(rows, n, dat_field, " "),
     string.format("data rows of %d fields as the Lua rules write them", n))
 end
-T.eq(host.rows({}, 3, "csv"), "", "no rows: no text")
+T.eq(rowtext.text({}, 3, "csv"), "", "no rows: no text")
 -- rows by name (a study's csv()): the fields row[names[i]], as a copy
 -- into lists writes them
 local keys = { "a", "b", "c", 7, "g" }
@@ -69,7 +69,7 @@ end
 named[#named + 1] = setmetatable({}, { __index = function(_, k) return k == "b" and "by __index" or nil end })
 lists[#lists + 1] = { nil, "by __index" }
 for _, kind in ipairs({ "csv", "dat" }) do
-  T.eq(host.rows(named, #keys, kind, keys), host.rows(lists, #keys, kind), "rows by name as the same rows by position (" .. kind .. ")")
+  T.eq(rowtext.text(named, #keys, kind, keys), rowtext.text(lists, #keys, kind), "rows by name as the same rows by position (" .. kind .. ")")
 end
 -- rows as columns (a figure's x and y lists, holes too): as the rows
 local cols = {}
@@ -78,11 +78,11 @@ for i = 1, 7 do
   for r = 1, #rows do cols[i][r] = rows[r][i] end
 end
 for _, kind in ipairs({ "csv", "dat" }) do
-  T.eq(host.columns(cols, #rows, kind), host.rows(rows, 7, kind), "rows given as columns as the rows (" .. kind .. ")")
+  T.eq(rowtext.columns(cols, #rows, kind), rowtext.text(rows, 7, kind), "rows given as columns as the rows (" .. kind .. ")")
 end
-T.eq(host.columns({ {}, {} }, 0, "dat"), "", "no rows: no text")
+T.eq(rowtext.columns({ {}, {} }, 0, "dat"), "", "no rows: no text")
 
--- host.same_lists: report.lua's check that a chart's series share their x
+-- rowtext.same_lists: report.lua's check that a chart's series share their x
 -- values, as it was written in Lua (NaN unequal to itself, lengths by #)
 local function ref_same(lists)
   local x0, shared = lists[1], true
@@ -106,10 +106,10 @@ local ints = {}
 for k = 1, 100 do ints[k] = k // 4 == k / 4 and k // 4 or k / 4 end
 local cases_ = { {}, { a }, { a, b }, { a, b, c }, { a, d }, { d, a }, { e }, { a, ints }, { a, b, b, b } }
 local all = true
-for _, l in ipairs(cases_) do all = all and host.same_lists(l) == ref_same(l) end
+for _, l in ipairs(cases_) do all = all and rowtext.same_lists(l) == ref_same(l) end
 T.ok(all, "same_lists as report.lua's loop: equal lists, a last digit apart, a shorter one, NaN, 1 and 1.0")
 
--- host.new_keys: a study's columns beyond the varied ones, as study.lua
+-- rowtext.new_keys: a study's columns beyond the varied ones, as study.lua
 -- found them in Lua (every row's keys that neither set has, once)
 do
   local seen, skip = { speed = true, speed_kmh = true }, { case = true, status = true, cpu_s = true }
@@ -126,16 +126,16 @@ do
       if not seen[k] and k ~= "case" and k ~= "status" and k ~= "cpu_s" then want[k] = true end
     end
   end
-  local got, ok = host.new_keys(krows, seen, skip), true
+  local got, ok = rowtext.new_keys(krows, seen, skip), true
   local once = {}
   for _, k in ipairs(got) do ok = ok and want[k] and not once[k]; once[k] = true end
   for k in pairs(want) do ok = ok and once[k] end
   T.ok(ok and #got > 0, "new_keys finds the keys the Lua loop found, each once")
 end
 T.eq(csv.format({ "a", "b" }, { { 1, "x,y" }, { 0.5 } }), 'a,b\n1,"x,y"\n0.5,\n', "csv.format: the header, then the rows")
-T.ok(not pcall(host.rows, rows, 2, "tsv"), "an unknown kind is refused")
+T.ok(not pcall(rowtext.text, rows, 2, "tsv"), "an unknown kind is refused")
 
--- host.json_numbers: the report's chart data (report.lua's jnum rule,
+-- rowtext.json_numbers: the report's chart data (report.lua's jnum rule,
 -- written in Lua before it), on every kind of value, holes and a list
 -- read through __index
 local function jnum(v)
@@ -151,12 +151,12 @@ local list = {}
 for i = 1, 500 do if rand(6) > 1 then list[i] = values[rand(#values)] end end
 for i = 1, 200 do list[#list + 1] = (rand(2000) - 1000) * 10 ^ (rand(40) - 20) / 7 end
 for _, n in ipairs({ 0, 1, 2, 17, #list, #list + 3 }) do
-  T.eq(host.json_numbers(list, n), jlist(list, n), string.format("JSON numbers of %d values as report.lua's rule writes them", n))
+  T.eq(rowtext.json_numbers(list, n), jlist(list, n), string.format("JSON numbers of %d values as report.lua's rule writes them", n))
 end
 local proxy = setmetatable({}, { __index = function(_, i) return i % 3 == 0 and "x" or i / 8 end })
-T.eq(host.json_numbers(proxy, 9), jlist(proxy, 9), "JSON numbers read through __index as Lua reads them")
+T.eq(rowtext.json_numbers(proxy, 9), jlist(proxy, 9), "JSON numbers read through __index as Lua reads them")
 
--- results:where (hd.host.where: its index and keys in C) against its rule
+-- results:where (hd.rowtext.where: its index and keys in C) against its rule
 -- in Lua, as results.lua had it: the rows whose fields give cond's key,
 -- each field's value to 12 digits or as tostring says, joined by "\0"
 local results = require "hd.results"
