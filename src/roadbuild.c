@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "humpdyn/envelope.h"
+#include "humpdyn/interrupt.h"
 #include "humpdyn/pool.h"
 #include "humpdyn/roadbuild.h"
 
@@ -84,7 +85,8 @@ static pthread_mutex_t turns_lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_cond_t turns_free = PTHREAD_COND_INITIALIZER;
 static int turns_taken;
 
-/* A build's thread: its turn, the build, the turn given back. */
+/* A build's thread: its turn, the build (none once a stop is asked for:
+   a study interrupted leaves the builds it queued), the turn given back. */
 static void *background(void *arg)
 {
   hd_road_build *b = arg;
@@ -94,7 +96,12 @@ static void *background(void *arg)
     pthread_cond_wait(&turns_free, &turns_lock);
   turns_taken++;
   pthread_mutex_unlock(&turns_lock);
-  hd_road_build_run(b);
+  if (atomic_load(hd_interrupt_flag()) != 0 && b->n_jobs > 0) { /* a stop was asked for: not built */
+    b->jobs[0].status = b->status = HD_EINTR;
+    b->failed = 0;
+  } else {
+    hd_road_build_run(b);
+  }
   pthread_mutex_lock(&turns_lock);
   turns_taken--;
   pthread_cond_signal(&turns_free);

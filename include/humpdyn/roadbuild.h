@@ -71,7 +71,8 @@ typedef struct hd_road_build {
 hd_status hd_road_build_run(hd_road_build *b);
 
 /* The same on a thread of its own; returns 0, or -1 if no thread could be
-   made (then it has run in the calling thread). */
+   made (then it has run in the calling thread).  A build whose turn comes
+   after a stop was asked for (hd_interrupt_flag) is not run: HD_EINTR. */
 int hd_road_build_start(hd_road_build *b);
 
 /* Has it finished (a build never started in the background has)? */

@@ -4,12 +4,14 @@
 ** builders called directly, then aligned as hd_road_align aligns; a track
 ** given twice is a copy; many builds at once (more than the turns) all
 ** finish, each as built alone; a build that fails stops at its job, names
-** it and leaves the road unaligned; a given track is only moved.
+** it and leaves the road unaligned; a given track is only moved; a build
+** queued after a stop request is not run.
 */
 #include <stdlib.h>
 #include <string.h>
 
 #include "humpdyn/envelope.h"
+#include "humpdyn/interrupt.h"
 #include "humpdyn/roadbuild.h"
 #include "humpdyn/tandem.h"
 #include "tap.h"
@@ -176,10 +178,24 @@ static void failure_is_named(void)
   tear_down(&x);
 }
 
+/* A build whose turn comes after a stop was asked for is left unbuilt. */
+static void stopped(void)
+{
+  built x;
+  set_up(&x, 2, 1);
+  atomic_store(hd_interrupt_flag(), 2);
+  hd_road_build_start(&x.b);
+  hd_status st = hd_road_build_wait(&x.b);
+  atomic_store(hd_interrupt_flag(), 0);
+  tap_ok(st == HD_EINTR && x.b.failed == 0 && x.road.track[1].n == 0, "after a stop request a queued build is not run");
+  tear_down(&x);
+}
+
 int main(void)
 {
   background_is_direct();
   many_at_once();
   failure_is_named();
+  stopped();
   return tap_done();
 }
