@@ -25,7 +25,7 @@ static uint64_t next_u64(void)
 }
 
 static long checked, wrong;
-static char first_wrong[160];
+static char first_wrong[256];
 
 static void check(double x, int prec)
 {

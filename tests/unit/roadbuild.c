@@ -37,9 +37,18 @@ static void humps(hd_profile *pr, int n, double r, double S)
   }
 }
 
+/* The same pieces, bit for bit (field by field: a piece has padding). */
 static int same_profile(const hd_profile *a, const hd_profile *b)
 {
-  return a->n == b->n && a->soft == b->soft && (a->n == 0 || memcmp(a->pieces, b->pieces, a->n * sizeof *a->pieces) == 0);
+  if (a->n != b->n || a->soft != b->soft)
+    return 0;
+  for (size_t k = 0; k < a->n; k++) {
+    const hd_piece *p = &a->pieces[k], *q = &b->pieces[k];
+    if (p->kind != q->kind || memcmp(&p->s0, &q->s0, sizeof p->s0) != 0 || memcmp(&p->s1, &q->s1, sizeof p->s1) != 0 ||
+        memcmp(p->c, q->c, sizeof p->c) != 0 || memcmp(p->m, q->m, sizeof p->m) != 0)
+      return 0;
+  }
+  return 1;
 }
 
 /* A road's build: a tandem left track over n humps, the right one a copy
