@@ -230,6 +230,13 @@ end
 function Expr:key()
   local k = self._key
   if k then return k end
+  local m, q = next(self.terms)
+  if m and next(self.terms, m) == nil then
+    -- (one term, the most common coefficient: no list to sort)
+    k = Q.tostring(q) .. "[" .. m.key .. "]"
+    self._key = k
+    return k
+  end
   local list = term_list(self)
   sort(list, function(x, y) return x[1].key < y[1].key end)
   local parts = {}
@@ -283,9 +290,9 @@ function M.sub(a, b)
   return new(acc)
 end
 
-function M.mul(a, b)
-  a, b = lift(a), lift(b)
-  local acc = {}
+-- acc += a * b, term by term (exact: the order of the terms does not
+-- change the sum).
+local function add_product(acc, a, b)
   for ma, qa in pairs(a.terms) do
     for mb, qb in pairs(b.terms) do
       local m = mono_mul(ma, mb)
@@ -298,6 +305,20 @@ function M.mul(a, b)
       acc[m] = v
     end
   end
+end
+
+function M.mul(a, b)
+  local acc = {}
+  add_product(acc, lift(a), lift(b))
+  return new(acc)
+end
+
+-- The sum of the products a * b over list = { {a, b}, ... }, in one
+-- pass: the value of summing the products one by one (the arithmetic is
+-- exact), without an expression per product.
+function M.sum_products(list)
+  local acc = {}
+  for _, ab in ipairs(list) do add_product(acc, lift(ab[1]), lift(ab[2])) end
   return new(acc)
 end
 
@@ -832,6 +853,8 @@ end
 -- The sign (1 or -1) of the first term in printing order (0 for zero):
 -- the emitters' canonical sign, without building the term list.
 function Expr:lead_sign()
+  local m, q = next(self.terms)
+  if m and next(self.terms, m) == nil then return Q.sign(q) end
   local list = sorted_terms(self)
   if #list == 0 then return 0 end
   return Q.sign(list[1][2])
