@@ -43,7 +43,8 @@ local function sign_split(e)
 end
 
 local function new_context(model)
-  return { model = model, g = dag.new(), slots = {}, slot_of = {}, memo = {} }
+  return { model = model, g = dag.new(), slots = {}, slot_of = {}, memo = {},
+           split = setmetatable({}, { __mode = "k" }), coefs = setmetatable({}, { __mode = "k" }) }
 end
 
 -- Node for the work slot holding expression e (e non-constant).
@@ -61,13 +62,39 @@ end
 -- Node for a coefficient expression, with its sign: returns sign, node of
 -- the magnitude.  Rational constants become literals.
 local function coef_node(ctx, e)
+  local known = ctx.coefs and ctx.coefs[e]
+  if known then return known[1], known[2] end
+  local s, node
   local c = e:constant()
   if c then
-    if Q.sign(c) < 0 then return -1, ctx.g:const(Q.neg(c)) end
-    return 1, ctx.g:const(c)
+    if Q.sign(c) < 0 then s, node = -1, ctx.g:const(Q.neg(c))
+    else s, node = 1, ctx.g:const(c) end
+  else
+    local mag
+    s, mag = sign_split(e)
+    node = slot(ctx, mag)
   end
-  local s, mag = sign_split(e)
-  return s, slot(ctx, mag)
+  if ctx.coefs then ctx.coefs[e] = { s, node } end
+  return s, node
+end
+
+-- A coefficient's sign, magnitude and the magnitude's key, once per
+-- expression object (the scatter coefficients and the elements'
+-- coefficients are met again and again).
+local function split_coef(ctx, e)
+  local known = ctx.split[e]
+  if known then return known[1], known[2], known[3] end
+  local s, mag
+  local c = e:constant()
+  if c then
+    s = Q.sign(c)
+    mag = E.lift(Q.abs(c))
+  else
+    s, mag = sign_split(e)
+  end
+  local key = mag:key()
+  ctx.split[e] = { s, mag, key }
+  return s, mag, key
 end
 
 -- sum_k coef_k * node_k, with coef_k expressions in parameters.  Terms
@@ -78,15 +105,7 @@ local function lincomb(ctx, list)
   for _, t in ipairs(list) do
     local e, node = t[1], t[2]
     if not e:is_zero() and not g:is_zero(node) then
-      local s, mag
-      local c = e:constant()
-      if c then
-        s = Q.sign(c)
-        mag = E.lift(Q.abs(c))
-      else
-        s, mag = sign_split(e)
-      end
-      local key = mag:key()
+      local s, mag, key = split_coef(ctx, e)
       local grp = groups[key]
       if not grp then
         grp = { mag = mag, terms = {} }
