@@ -27,26 +27,29 @@ local FUSED = {
 
 -- The tokens of a C expression: { kind = "num"|"name"|"op", text }, or nil
 -- for text outside the subset (a function call, any other character).
+local find, byte, sub = string.find, string.byte, string.sub
+local OPS = { [40] = "(", [41] = ")", [42] = "*", [43] = "+", [45] = "-", [47] = "/" }
 local function tokens(text)
-  local list, pos = {}, 1
-  while pos <= #text do
-    local c = text:sub(pos, pos)
-    if c == " " then
+  local list, n, pos, len = {}, 0, 1, #text
+  while pos <= len do
+    local b = byte(text, pos)
+    if b == 32 then
       pos = pos + 1
-    elseif c:match("[%a_]") then
-      local name = text:match("^[%a_][%w_]*", pos)
-      pos = pos + #name
-      if text:sub(pos, pos) == "(" then return nil end -- a call
-      list[#list + 1] = { kind = "name", text = name }
-    elseif c:match("%d") then
-      local num = text:match("^%d+%.?%d*[eE][-+]?%d+", pos) or text:match("^%d+%.?%d*", pos)
-      pos = pos + #num
-      list[#list + 1] = { kind = "num", text = num }
-    elseif c:match("[-+*/()]") then
-      list[#list + 1] = { kind = "op", text = c }
+    elseif OPS[b] then
+      n = n + 1; list[n] = { kind = "op", text = OPS[b] }
       pos = pos + 1
     else
-      return nil
+      local s, e = find(text, "^[%a_][%w_]*", pos)
+      if s then
+        if byte(text, e + 1) == 40 then return nil end -- a call
+        n = n + 1; list[n] = { kind = "name", text = sub(text, s, e) }
+      else
+        s, e = find(text, "^%d+%.?%d*[eE][-+]?%d+", pos)
+        if not s then s, e = find(text, "^%d+%.?%d*", pos) end
+        if not s then return nil end
+        n = n + 1; list[n] = { kind = "num", text = sub(text, s, e) }
+      end
+      pos = e + 1
     end
   end
   return list
