@@ -169,6 +169,8 @@ function M.handle(spec)
   return runtime.generated(spec.model), runtime.param_vector(spec.model, spec.values)
 end
 
+-- The distance from the first road input to the last along x (m) at the
+-- parameter values (a case's passage ends when the last axle has left).
 local function wheelbase(model, values)
   local lo, hi = math.huge, -math.huge
   for _, r in ipairs(model.inputs) do
@@ -180,9 +182,13 @@ local function wheelbase(model, values)
   return hi - lo
 end
 
--- When the last axle leaves the last obstacle (s, from t = 0) at v m/s.
+M.wheelbase = wheelbase
+
+-- When the last axle leaves the last obstacle (s, from t = 0) at v m/s
+-- (spec.wheelbase, when given, is M.wheelbase(spec.model, spec.values)
+-- computed once for many cases).
 function M.passage_end(spec, croad, v)
-  return (croad:length() + wheelbase(spec.model, spec.values)) / v
+  return (croad:length() + (spec.wheelbase or wheelbase(spec.model, spec.values))) / v
 end
 
 -- Window (t_end, n_samples) for a speed in m/s.  spec: window ("thesis",
@@ -209,6 +215,14 @@ function M.output_index(model, name)
   local names = {}
   for _, o in ipairs(model.outputs) do names[#names + 1] = o.name end
   die("model %s has no output '%s' (outputs: %s)", model.name, name, table.concat(names, ", "))
+end
+
+-- The output indices of a list of output names (the thesis's metrics of
+-- a case), or an error naming the model.
+function M.metric_outputs(model, names)
+  local metrics = {}
+  for k, name in ipairs(names or {}) do metrics[k] = M.output_index(model, name) end
+  return metrics
 end
 
 -- The coefficients, over the coordinates' accelerations, of an
@@ -249,18 +263,26 @@ function M.seat_outputs(model, driver)
 end
 
 -- The channels of a seat (x and y through Wd, z and the floor through Wk,
--- each with its quadratures), to follow `base` channels already in a
--- case's list; and the seat entry of sim.run (their 1-based numbers).
+-- each with its quadratures), to follow the channels already in a case's
+-- list (`chans`); and the seat entry of sim.run (their 1-based numbers).
+-- An axis whose signal and filter a channel of the list weighs already,
+-- with its quadratures (the driver's vertical output through Wk), is that
+-- channel: the filter runs once.
 M.SEAT_AXES = { "x", "y", "z", "floor" }
-function M.seat_channels(spec, seat, base)
+function M.seat_channels(spec, seat, chans)
   local list, entry = {}, {}
   for _, axis in ipairs(M.SEAT_AXES) do
     local name = seat[axis]
     if name then
-      list[#list + 1] = { output = M.output_index(spec.model, name), coef = M.accel_coefficients(spec.model, spec.values, name),
-                          filter = (axis == "x" or axis == "y") and "Wd" or "Wk", quadratures = true,
-                          name = name .. "/" .. axis }
-      entry[axis] = base + #list
+      local output, filter = M.output_index(spec.model, name), (axis == "x" or axis == "y") and "Wd" or "Wk"
+      for k, ch in ipairs(chans) do
+        if not entry[axis] and ch.output == output and ch.filter == filter and ch.quadratures then entry[axis] = k end
+      end
+      if not entry[axis] then
+        list[#list + 1] = { output = output, coef = M.accel_coefficients(spec.model, spec.values, name), filter = filter,
+                            quadratures = true, name = name .. "/" .. axis }
+        entry[axis] = #chans + #list
+      end
     end
   end
   return list, entry
@@ -278,12 +300,13 @@ end
 -- the matrix engine, whose handle holds them), road (built), speed_kmh,
 -- window ("thesis" | "passage" | "fixed" with window_s), rate, settle,
 -- units ("g" | "si"), outputs (names: the thesis's metrics), channels
--- (M.channels, or nil), series (keep the samples and the state).
+-- (M.channels, or nil), series (keep the samples and the state);
+-- wheelbase and metrics (M.metric_outputs of the outputs) may be given,
+-- computed once for many cases.
 function M.case(c)
   local v = c.speed_kmh / 3.6
   local T, n = M.window(c, c.road, v)
-  local metrics = {}
-  for k, name in ipairs(c.outputs or {}) do metrics[k] = M.output_index(c.model, name) end
+  local metrics = c.metrics or M.metric_outputs(c.model, c.outputs)
   return { road = c.road, params = c.params, speed = v, t_end = T, n_samples = n, metrics = metrics,
            scale = c.units == "g" and 1 / M.GRAVITY or 1.0, channels = c.channels, series = c.series,
            keep_state = c.series, seats = c.seats }

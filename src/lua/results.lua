@@ -4,6 +4,8 @@
 --   matched to 12 significant digits), res:column(name), res:unique(name),
 --   res:count().
 
+local host = require "hd.host"
+
 local M = {}
 
 local Results = {}
@@ -31,9 +33,10 @@ local function vkey(v)
   return tostring(v)
 end
 
--- Rows matching every field of cond, in order.  An index per set of
--- field names is built on first use, so repeated lookups cost O(1).
-function Results:where(cond)
+-- The rows with the value of a field in cond, for every field, in order
+-- (in Lua: cond with a metatable, or keys that are not all strings; the
+-- same index and keys as hd.host.where's).
+local function where_lua(self, cond)
   local names = {}
   for k in pairs(cond) do names[#names + 1] = k end
   table.sort(names)
@@ -54,7 +57,16 @@ function Results:where(cond)
   end
   local parts = {}
   for i, k in ipairs(names) do parts[i] = vkey(cond[k]) end
-  return results(index[table.concat(parts, "\0")] or {}, self.columns, self.units)
+  return index[table.concat(parts, "\0")]
+end
+
+-- Rows matching every field of cond, in order.  An index per set of
+-- field names is built on first use, so repeated lookups cost O(1)
+-- (in C: hd.host.where).
+function Results:where(cond)
+  local list = type(cond) == "table" and getmetatable(cond) == nil and host.where(self, cond)
+  if list == false then list = where_lua(self, cond) end
+  return results(list or {}, self.columns, self.units)
 end
 
 function Results:column(name)
