@@ -294,7 +294,7 @@ local function emit_precompute(w, ctx)
   end
   if prog and prog.stores > 0 then
     body:push("{")
-    body:line("double v[%d];", #prog.names)
+    body:line("double v[%d];", math.max(#prog.names, 1))
     for i, name in ipairs(prog.names) do body:line("v[%d] = %s;", i - 1, name) end
     body:line("eval_slots(slot_code, slot_consts, v, w);")
     body:pop("}")
