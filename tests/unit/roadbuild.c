@@ -4,12 +4,14 @@
 ** builders called directly, then aligned as hd_road_align aligns; a track
 ** given twice is a copy; many builds at once (more than the turns) all
 ** finish, each as built alone; a build that fails stops at its job, names
-** it and leaves the road unaligned; a given track is only moved.
+** it and leaves the road unaligned; a given track is only moved; a build
+** queued after a stop request is not run.
 */
 #include <stdlib.h>
 #include <string.h>
 
 #include "humpdyn/envelope.h"
+#include "humpdyn/interrupt.h"
 #include "humpdyn/roadbuild.h"
 #include "humpdyn/tandem.h"
 #include "tap.h"
@@ -35,9 +37,18 @@ static void humps(hd_profile *pr, int n, double r, double S)
   }
 }
 
+/* The same pieces, bit for bit (field by field: a piece has padding). */
 static int same_profile(const hd_profile *a, const hd_profile *b)
 {
-  return a->n == b->n && a->soft == b->soft && (a->n == 0 || memcmp(a->pieces, b->pieces, a->n * sizeof *a->pieces) == 0);
+  if (a->n != b->n || a->soft != b->soft)
+    return 0;
+  for (size_t k = 0; k < a->n; k++) {
+    const hd_piece *p = &a->pieces[k], *q = &b->pieces[k];
+    if (p->kind != q->kind || memcmp(&p->s0, &q->s0, sizeof p->s0) != 0 || memcmp(&p->s1, &q->s1, sizeof p->s1) != 0 ||
+        memcmp(p->c, q->c, sizeof p->c) != 0 || memcmp(p->m, q->m, sizeof p->m) != 0)
+      return 0;
+  }
+  return 1;
 }
 
 /* A road's build: a tandem left track over n humps, the right one a copy
@@ -176,10 +187,24 @@ static void failure_is_named(void)
   tear_down(&x);
 }
 
+/* A build whose turn comes after a stop was asked for is left unbuilt. */
+static void stopped(void)
+{
+  built x;
+  set_up(&x, 2, 1);
+  atomic_store(hd_interrupt_flag(), 2);
+  hd_road_build_start(&x.b);
+  hd_status st = hd_road_build_wait(&x.b);
+  atomic_store(hd_interrupt_flag(), 0);
+  tap_ok(st == HD_EINTR && x.b.failed == 0 && x.road.track[1].n == 0, "after a stop request a queued build is not run");
+  tear_down(&x);
+}
+
 int main(void)
 {
   background_is_direct();
   many_at_once();
   failure_is_named();
+  stopped();
   return tap_done();
 }
