@@ -44,7 +44,7 @@ end
 
 local function new_context(model)
   return { model = model, g = dag.new(), slots = {}, slot_of = {}, memo = {},
-           split = setmetatable({}, { __mode = "k" }), coefs = setmetatable({}, { __mode = "k" }) }
+           split = {}, coefs = {} }
 end
 
 -- Node for the work slot holding expression e (e non-constant).
