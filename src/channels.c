@@ -152,7 +152,7 @@ void sim_channel_jacobian(const sim_channels *cs, const double *y, const double 
    across it would smooth the kink out).  Over each piece the filter is
    solved exactly (src/discretise.c), in modal form: z' = p z + a per mode,
    four modes at a time in one 4-double vector (GCC's vector extension: one
-   AVX2 operation, or two SSE2 ones in the baseline clone; the modes are
+   AVX2 operation, or two SSE2 ones in the baseline kernels; the modes are
    independent, and the sums over them run in a fixed order, so the
    numbers do not depend on the machine).  The quadratures of y^2 and
    y^4 are exact for the cubics through their values and derivatives (the
@@ -160,7 +160,6 @@ void sim_channel_jacobian(const sim_channels *cs, const double *y, const double 
    one-pole filter solved the same way. */
 typedef double v2d __attribute__((vector_size(16)));
 typedef double v4d __attribute__((vector_size(32)));
-#define HD_INLINE __attribute__((always_inline)) inline
 
 enum { MAXQ = (HD_WEIGHTING_MAX_ORDER + 3) / 4 };
 
@@ -216,7 +215,7 @@ static void weights_over(const hd_filter_step *fs, double h, mode_weights *w)
 
 /* A modal filter at rest: its pole pairs and residues loaded four modes
    per vector, its states zero, and the weights of one sample interval. */
-static HD_INLINE void modal_init(modal_filter *mf, const hd_filter_step *fs)
+static HD_KERNEL void modal_init(modal_filter *mf, const hd_filter_step *fs)
 {
   mf->fs = fs;
   mf->nq = (fs->n_modes + 3) / 4, mf->np = (fs->n_modes + 1) / 2;
@@ -236,7 +235,7 @@ static HD_INLINE void modal_init(modal_filter *mf, const hd_filter_step *fs)
    four at a time; they are summed as pairs of modes in the order 0-1,
    2-3, 4-5, ... (then the two lanes), the order the numbers were checked
    in, and only over the np pairs (not a quad's null padding). */
-static HD_INLINE void modal_output(const modal_filter *mf, double a, double j, double *y, double *yd)
+static HD_KERNEL void modal_output(const modal_filter *mf, double a, double j, double *y, double *yd)
 {
   v2d ys = {0.0, 0.0}, yds = {0.0, 0.0};
   for (int q = 0; q < mf->nq; q++) {
@@ -253,7 +252,7 @@ static HD_INLINE void modal_output(const modal_filter *mf, double a, double j, d
 /* One sample interval of every mode: z <- E z + W (a0, j0, a1, j1), the
    exact response of each first-order mode to the cubic Hermite input
    (value and jerk at both ends), four modes per vector. */
-static HD_INLINE void modal_advance(modal_filter *mf, const mode_weights *w, double a0, double j0, double a1, double j1)
+static HD_KERNEL void modal_advance(modal_filter *mf, const mode_weights *w, double a0, double j0, double a1, double j1)
 {
   v4d va = {a0, a0, a0, a0}, vj = {j0, j0, j0, j0}, va1 = {a1, a1, a1, a1}, vj1 = {j1, j1, j1, j1};
   for (int q = 0; q < w->nq; q++) {
@@ -302,7 +301,7 @@ typedef struct quadratures {
   double mE, mW[4];        /* the running mean over the sample interval */
 } quadratures;
 
-static HD_INLINE void quad_start(quadratures *Q, double y, double yd)
+static HD_KERNEL void quad_start(quadratures *Q, double y, double yd)
 {
   Q->g2 = y * y, Q->g2d = 2.0 * y * yd;
   Q->g4 = Q->g2 * Q->g2, Q->g4d = 2.0 * Q->g2 * Q->g2d;
@@ -310,7 +309,7 @@ static HD_INLINE void quad_start(quadratures *Q, double y, double yd)
 
 /* Over an interval h from the start values to (y, yd) at its end; mean
    weights for h (NULL: the sample interval's). */
-static HD_INLINE void quad_advance(quadratures *Q, double h, double y, double yd, const double *mE, const double *mW)
+static HD_KERNEL void quad_advance(quadratures *Q, double h, double y, double yd, const double *mE, const double *mW)
 {
   double g2 = y * y, g2d = 2.0 * y * yd, g4 = g2 * g2, g4d = 2.0 * g2 * g2d;
   double c0 = 0.5 * h, c1 = h * h / 12.0;
@@ -340,7 +339,7 @@ typedef struct chan_filter {
   double x[HD_WEIGHTING_MAX_ORDER];
 } chan_filter;
 
-static HD_INLINE void chan_output(const chan_filter *cf, double a, double j, double *y, double *yd)
+static HD_KERNEL void chan_output(const chan_filter *cf, double a, double j, double *y, double *yd)
 {
   if (cf->kind == 1)
     modal_output(&cf->mf, a, j, y, yd);
@@ -350,7 +349,7 @@ static HD_INLINE void chan_output(const chan_filter *cf, double a, double j, dou
 
 /* Over the sample interval (w NULL) or a part of it (w its weights:
    modal only). */
-static HD_INLINE void chan_advance(chan_filter *cf, const mode_weights *w, double a0, double j0, double a1, double j1)
+static HD_KERNEL void chan_advance(chan_filter *cf, const mode_weights *w, double a0, double j0, double a1, double j1)
 {
   if (cf->kind == 1)
     modal_advance(&cf->mf, w != NULL ? w : &cf->mf.dt, a0, j0, a1, j1);
@@ -377,7 +376,7 @@ static void part_of(part *pt, int kind, const hd_filter_step *fs, double h)
 /* From (a0, j0) at the start of a part (NULL: the whole sample interval
    dt) to (a1, j1) at its end: the filter, y and y' at the end, then the
    quadratures. */
-static HD_INLINE void piece(chan_filter *cf, quadratures *Q, int quad, const part *pt, double dt, double a0,
+static HD_KERNEL void piece(chan_filter *cf, quadratures *Q, int quad, const part *pt, double dt, double a0,
                             double j0, double a1, double j1, double *y, double *yd)
 {
   chan_advance(cf, pt != NULL ? &pt->w : NULL, a0, j0, a1, j1);
@@ -398,7 +397,7 @@ enum { MAXG = 4 }; /* channels weighed together */
    split at breakpoints are computed once for the group.  Inlined into one
    instance per kind of filter and quadratures (the modal one is the hot
    loop). */
-static HD_INLINE void weigh_kind(int kind, int quad, int ng, const int *idx, int nc, const hd_filter_step *fs,
+static HD_KERNEL void weigh_kind(int kind, int quad, int ng, const int *idx, int nc, const hd_filter_step *fs,
                                  double *chan, size_t n, double dt, const double *brk, size_t n_brk)
 {
   size_t stride = (size_t)nc * HD_CH_COUNT, rec = 1 + 4 * (size_t)nc, b = 0;

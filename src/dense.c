@@ -155,8 +155,8 @@ void sim_interpolate(int n, double ta, double tb, double t, const double *y0, co
 }
 
 /* Whether every second derivative at both ends of a step is finite.  (Not
-   one of the vector clones: a1 was just stored element by element, and
-   wide loads of it would wait for the stores to drain.) */
+   one of the AVX2 kernels: a1 was just stored element by element, and
+   wide loads of it would stall on those stores; measured slower.) */
 int sim_finite_pair(int n, const double *a0, const double *a1)
 {
   int finite = 1;

@@ -16,6 +16,7 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "humpdyn/sim.h"
+#include "piece.h" /* (HD_ALWAYS_INLINE) */
 
 /* The channels of a case and where their states sit in the state vector. */
 typedef struct sim_channels {
@@ -134,7 +135,7 @@ struct hd_workspace {
    and no sum is reassociated; the wider vectors only do more elements at
    once, so both give the same bits (tests/unit/fastpath.c runs cases both
    ways and compares them).  sim_vector_force makes a test choose. */
-#define HD_KERNEL __attribute__((always_inline)) inline
+#define HD_KERNEL HD_ALWAYS_INLINE
 #if defined(__GNUC__) && defined(__x86_64__)
 #define HD_TARGET_AVX2 __attribute__((target("avx2")))
 #define HD_HAVE_AVX2 1
