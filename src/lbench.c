@@ -7,6 +7,7 @@
 **   bench.handwritten_model()                       -> that RHS as a model handle (sim.run)
 **   bench.children_cpu()                            -> CPU seconds of waited-for children
 **   bench.blas                                      -> "openblas" | "gslcblas" (GSL's linear algebra)
+**   bench.vector_kernels                            -> "avx2" | "baseline" (the simulator's, sim_impl.h)
 **   bench.handwritten_case(road, v, t_end, n, stepper, rtol, atol)
 **                      -> {t=, a_driver=, a_body=, n_rhs=, cpu_s=} | nil, message
 **   bench.cpu()                                     -> thread CPU seconds
@@ -20,6 +21,7 @@
 #include "humpdyn/bench.h"
 #include "humpdyn/handwritten.h"
 #include "lsim.h"
+#include "sim_impl.h"
 
 /* The model is prepared and freed around the measurement, between Lua
    calls that could raise an error. */
@@ -145,5 +147,7 @@ int luaopen_hd_bench(lua_State *L)
   lua_pushstring(L, "gslcblas");
 #endif
   lua_setfield(L, -2, "blas");
+  lua_pushstring(L, sim_vector_avx2() ? "avx2" : "baseline");
+  lua_setfield(L, -2, "vector_kernels");
   return 1;
 }

@@ -65,6 +65,9 @@
 --       written (from the source tree): its wall time, its CPU (with
 --       gnuplot's), and the cases it integrated (not those it took from the
 --       journal or repeated) per second of wall time
+--   threads, vector_kernels  the cores used, and the simulator's vector
+--       kernels on this CPU (avx2 or baseline: the same numbers, not the
+--       same time)
 
 local bench = require "hd.bench"
 local sim = require "hd.sim"
@@ -459,6 +462,7 @@ function M.run(opts)
   report("sweep_cases_per_s", tp, "%.0f")
   study_figures(opts.study_runs or 3, math.min(threads, 2))
   line("threads", "%d", threads)
+  line("vector_kernels", "%s", bench.vector_kernels)
   return 0
 end
 
