@@ -36,7 +36,9 @@ PKG_LIBS := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
 # directory and found there at run time: the default (pthread) build starts
 # a thread server at load time whose thread spins on sched_yield for about
 # 0.1 s of a core in every process, single-threaded or not (make check took
-# 37 s instead of 23 s with it).  Without the serial build, the default one.
+# 37 s with it, 28 s without).  Without the serial build, the default one.
+# BLAS_LIBS set by the user (command line or environment) is taken as it is.
+ifeq ($(origin BLAS_LIBS),undefined)
 MULTIARCH := $(shell $(CC) -print-multiarch 2>/dev/null)
 OPENBLAS_SERIAL := /usr/lib/$(MULTIARCH)/openblas-serial
 ifneq ($(MULTIARCH),)
@@ -44,7 +46,10 @@ ifneq ($(wildcard $(OPENBLAS_SERIAL)/libopenblas.so),)
 BLAS_LIBS := -L$(OPENBLAS_SERIAL) -Wl,-rpath,$(OPENBLAS_SERIAL) -lopenblas
 endif
 endif
-BLAS_LIBS ?= $(shell $(PKG_CONFIG) --libs openblas 2>/dev/null)
+ifeq ($(origin BLAS_LIBS),undefined)
+BLAS_LIBS := $(shell $(PKG_CONFIG) --libs openblas 2>/dev/null)
+endif
+endif
 ifneq ($(BLAS_LIBS),)
 PKG_LIBS := $(filter-out -lgslcblas,$(PKG_LIBS)) $(BLAS_LIBS)
 CPPFLAGS += -DHD_OPENBLAS
@@ -52,7 +57,10 @@ endif
 
 OPT ?= -O2
 CFLAGS ?= $(OPT) -g
-WARN := -std=c11 -Wall -Wextra -Werror
+# ISO C11 with no floating-point contraction (GCC's default in ISO mode,
+# not clang's): a * b + c is two roundings on every machine, so the vector
+# kernels' two versions (src/vector.c) and every target give the same bits.
+WARN := -std=c11 -ffp-contract=off -Wall -Wextra -Werror
 CPPFLAGS += -D_POSIX_C_SOURCE=200809L -Iinclude -Isrc $(PKG_CFLAGS)
 LDLIBS += $(PKG_LIBS) -ldl -lpthread -lm
 DEPFLAGS = -MMD -MP
@@ -119,8 +127,9 @@ $(B)/obj/%.o: src/%.c | check-deps
 # weighting filters over the samples, the wheel inputs, the event
 # bisection) are element-wise: -O3 vectorises and inlines them and keeps
 # every element's arithmetic (no -ffast-math, no contraction in ISO C), so
-# the numbers are those of -O2.  The hottest of them are also compiled for
-# AVX2 where the CPU has it (src/vector.c, sim_impl.h): the same bits.
+# the numbers are those of -O2.  The hottest of them are compiled a second
+# time for AVX2 on x86-64 and that version runs where the CPU has AVX2
+# (src/vector.c, sim_impl.h): the same bits.
 $(B)/obj/rkck.o $(B)/obj/dense.o $(B)/obj/channels.o $(B)/obj/metrics.o $(B)/obj/wheels.o $(B)/obj/events.o: OPT = -O3
 
 $(B)/obj/embedded.o: $(B)/embedded.c

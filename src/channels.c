@@ -161,7 +161,9 @@ void sim_channel_jacobian(const sim_channels *cs, const double *y, const double 
 typedef double v2d __attribute__((vector_size(16)));
 typedef double v4d __attribute__((vector_size(32)));
 
-enum { MAXQ = (HD_WEIGHTING_MAX_ORDER + 3) / 4 };
+enum { MAXQ = HD_WEIGHTING_MAX_ORDER / 4 };
+/* four modes per vector, read straight from hd_filter_step's arrays */
+_Static_assert(HD_WEIGHTING_MAX_ORDER % 4 == 0, "the modes come in fours");
 
 /* Four modes from p (a macro, not a function: a 32-byte vector passed by
    value would change the baseline ABI). */
@@ -169,14 +171,15 @@ enum { MAXQ = (HD_WEIGHTING_MAX_ORDER + 3) / 4 };
 
 /* A filter's modes over one interval: z <- E z + W0 a0 + W1 j0 + W2 a1 +
    W3 j1, four modes per vector (nq of them; modes past n_modes are null:
-   hd_filter_step holds zeros there).  np = the pairs of modes the output
-   sums over (an odd count ends on a null mode). */
+   hd_filter_step holds zeros there). */
 typedef struct mode_weights {
-  int nq, np;
+  int nq;
   v4d Er[MAXQ], Ei[MAXQ], Wr[4][MAXQ], Wi[4][MAXQ];
 } mode_weights;
 
-/* A channel's filter in modal form, its state and output weights. */
+/* A channel's filter in modal form, its state and output weights; np =
+   the pairs of modes its output sums over (an odd count ends on a null
+   mode). */
 typedef struct modal_filter {
   const hd_filter_step *fs;
   int nq, np;
@@ -187,7 +190,7 @@ typedef struct modal_filter {
 
 static void weights_of_step(const hd_filter_step *fs, mode_weights *w)
 {
-  w->nq = (fs->n_modes + 3) / 4, w->np = (fs->n_modes + 1) / 2;
+  w->nq = (fs->n_modes + 3) / 4;
   for (int q = 0; q < w->nq; q++) {
     LOAD4(w->Er[q], fs->Er + 4 * q), LOAD4(w->Ei[q], fs->Ei + 4 * q);
     for (int k = 0; k < 4; k++)
@@ -201,7 +204,7 @@ static void weights_over(const hd_filter_step *fs, double h, mode_weights *w)
   double E[4 * MAXQ][2] = {{0}}, W[4 * MAXQ][4][2] = {{{0}}};
   for (int i = 0; i < fs->n_modes; i++)
     hd_mode_weights(fs->pr[i], fs->pi[i], h, E[i], W[i]);
-  w->nq = (fs->n_modes + 3) / 4, w->np = (fs->n_modes + 1) / 2;
+  w->nq = (fs->n_modes + 3) / 4;
   for (int q = 0; q < w->nq; q++) {
     const int m = 4 * q;
     w->Er[q] = (v4d){E[m][0], E[m + 1][0], E[m + 2][0], E[m + 3][0]};

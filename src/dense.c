@@ -165,15 +165,6 @@ int sim_finite_pair(int n, const double *a0, const double *a1)
   return finite;
 }
 
-/* Whether every element of y is finite (scalar, as sim_finite_pair). */
-int sim_all_finite(int n, const double *y)
-{
-  for (int i = 0; i < n; i++)
-    if (!isfinite(y[i]))
-      return 0;
-  return 1;
-}
-
 /* The projections of a step's ends on each channel's coefficients, for
    interpolated_jerk. */
 static void project_step(sampler *sp, const double *y0, const double *f0, const double *a0, const double *y1,

@@ -13,12 +13,7 @@
 #include <math.h>
 
 #include "humpdyn/road.h"
-
-#if defined(__GNUC__)
-#define HD_ALWAYS_INLINE __attribute__((always_inline)) inline
-#else
-#define HD_ALWAYS_INLINE inline
-#endif
+#include "inline.h"
 
 /* s is clamped to the piece (one-sided limits at its ends); ddz may be
    NULL. */

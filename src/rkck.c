@@ -85,29 +85,6 @@ void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, con
   rkck_step(s, t, h, y, k1, yout, yerr, k);
 }
 
-/* The largest ratio of the error to its tolerance, in GSL's arithmetic
-   (the body of the step-size rule's two callers). */
-static HD_KERNEL double error_ratio(int n, double atol, double rtol, const double *y, const double *yerr,
-                                    const double *yp, double h_old)
-{
-  const double a_y = 1.0, a_dydt = 0.0;
-  double rmax = DBL_MIN;
-  for (int i = 0; i < n; i++) {
-    const double D0 = rtol * (a_y * fabs(y[i]) + a_dydt * fabs(h_old * yp[i])) + atol;
-    const double r = fabs(yerr[i]) / fabs(D0);
-    rmax = r > rmax ? r : rmax;
-  }
-  return rmax;
-}
-
-#if HD_HAVE_AVX2
-HD_TARGET_AVX2 static double error_ratio_avx2(int n, double atol, double rtol, const double *y, const double *yerr,
-                                              const double *yp, double h_old)
-{
-  return error_ratio(n, atol, rtol, y, yerr, yp, h_old);
-}
-#endif
-
 /* The step-size rule of GSL's standard control for a method of order ord
    (5 for Cash-Karp): the largest ratio of the error to rtol |y| + atol
    decides; returns GSL_ODEIV_HADJ_DEC (the step is rejected, *h is the
@@ -116,13 +93,13 @@ HD_TARGET_AVX2 static double error_ratio_avx2(int n, double atol, double rtol, c
 int sim_std_hadjust(int n, unsigned ord, double atol, double rtol, const double *y, const double *yerr,
                     const double *yp, double *h)
 {
-  const double S = 0.9, h_old = *h;
-#if HD_HAVE_AVX2
-  double rmax = sim_vector_avx2() ? error_ratio_avx2(n, atol, rtol, y, yerr, yp, h_old)
-                                  : error_ratio(n, atol, rtol, y, yerr, yp, h_old);
-#else
-  double rmax = error_ratio(n, atol, rtol, y, yerr, yp, h_old);
-#endif
+  const double a_y = 1.0, a_dydt = 0.0, S = 0.9, h_old = *h;
+  double rmax = DBL_MIN;
+  for (int i = 0; i < n; i++) {
+    const double D0 = rtol * (a_y * fabs(y[i]) + a_dydt * fabs(h_old * yp[i])) + atol;
+    const double r = fabs(yerr[i]) / fabs(D0);
+    rmax = r > rmax ? r : rmax;
+  }
   if (rmax > 1.1) {
     double r = S / pow(rmax, 1.0 / ord);
     if (r < 0.2)

@@ -16,7 +16,7 @@
 #include <gsl/gsl_odeiv2.h>
 
 #include "humpdyn/sim.h"
-#include "piece.h" /* (HD_ALWAYS_INLINE) */
+#include "inline.h"
 
 /* The channels of a case and where their states sit in the state vector. */
 typedef struct sim_channels {
@@ -125,16 +125,16 @@ struct hd_workspace {
   size_t scratch_cap;
 };
 
-/* The element-wise kernels (the stepper's stages and its step control,
-   dense output, the weighting filters on the samples) are compiled twice
-   where the compiler can target x86-64's AVX2: each is an inline body with
-   two thin callers, one compiled for AVX2 (HD_TARGET_AVX2), one for the
-   baseline, and sim_vector_avx2() says which runs.  The two are the same
-   operations in the same order: the build is ISO C11, so nothing is
-   contracted into a fused multiply-add (and AVX2 does not include FMA),
-   and no sum is reassociated; the wider vectors only do more elements at
-   once, so both give the same bits (tests/unit/fastpath.c runs cases both
-   ways and compares them).  sim_vector_force makes a test choose. */
+/* The element-wise kernels (the stepper's stages, dense output, the
+   weighting filters on the samples) are compiled twice on x86-64: each is
+   an inline body with two thin callers, one compiled for AVX2
+   (HD_TARGET_AVX2), one for the baseline, and sim_vector_avx2() says which
+   runs (AVX2 where the CPU has it).  The two are the same operations in the
+   same order: the build has no floating-point contraction
+   (-ffp-contract=off, and AVX2 does not include FMA) and no sum is
+   reassociated; the wider vectors only do more elements at once, so both
+   give the same bits (tests/unit/fastpath.c runs cases both ways and
+   compares them).  sim_vector_force makes a test choose. */
 #define HD_KERNEL HD_ALWAYS_INLINE
 #if defined(__GNUC__) && defined(__x86_64__)
 #define HD_TARGET_AVX2 __attribute__((target("avx2")))
@@ -177,7 +177,6 @@ void sim_record(sampler *sp, size_t k, double t, const double *y, const double *
 void sim_interpolate(int n, double ta, double tb, double t, const double *y0, const double *f0, const double *a0,
                      const double *y1, const double *f1, const double *a1, int finite, double *out);
 int sim_finite_pair(int n, const double *a0, const double *a1);
-int sim_all_finite(int n, const double *y);
 void sim_sample_step(sampler *sp, double ta, double tb, const double *y0, const double *f0, const double *a0,
                      const double *y1, const double *f1, const double *a1);
 

@@ -10,7 +10,8 @@
 /* -1: not decided yet; 0 baseline; 1 AVX2 (atomic: cases run on threads) */
 static int chosen = -1;
 
-/* The CPU's answer (GCC's and Clang's cpu model, set up before main). */
+/* The CPU's answer (the compiler's model of the CPU: its instruction set
+   and whether the system saves the AVX registers). */
 static int cpu_has_avx2(void)
 {
 #if HD_HAVE_AVX2
@@ -21,6 +22,8 @@ static int cpu_has_avx2(void)
 #endif
 }
 
+/* Whether the AVX2 kernels run: decided at the first call, unless a test
+   forced it. */
 int sim_vector_avx2(void)
 {
   int v = __atomic_load_n(&chosen, __ATOMIC_RELAXED);
@@ -31,6 +34,8 @@ int sim_vector_avx2(void)
   return v;
 }
 
+/* A test's choice: 1 the AVX2 kernels (where the CPU has AVX2), 0 the
+   baseline ones, -1 the CPU's answer again. */
 void sim_vector_force(int avx2)
 {
   __atomic_store_n(&chosen, avx2 < 0 ? -1 : (avx2 && cpu_has_avx2()), __ATOMIC_RELAXED);

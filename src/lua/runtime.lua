@@ -26,7 +26,7 @@ local models = require "hd.models"
 
 local M = {}
 
-local CFLAGS = { "-std=c11", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Werror" }
+local CFLAGS = { "-std=c11", "-ffp-contract=off", "-O2", "-fPIC", "-shared", "-Wall", "-Wextra", "-Werror" }
 
 -- Fingerprint of the generator: every gen.* module's source.
 local fingerprint

@@ -222,24 +222,35 @@ static int same_bits(const double *a, const double *b, size_t n)
   return (a == NULL && b == NULL) || (a != NULL && b != NULL && memcmp(a, b, n * sizeof *a) == 0);
 }
 
-/* A case's samples, its outputs and its channels (Wk and the lumbar
-   filter in modal form, Wm in state-space form, on the driver and the
-   body) with the AVX2 kernels and with the baseline ones: the same bits. */
+/* A case's samples, its outputs and its channels (in modal form Wk, 4
+   modes, the lumbar filter, 6, and We, 3: an odd count; Wm in state-space
+   form; on the driver and the body) with the AVX2 kernels and with the
+   baseline ones: the same bits.  (Skipped on a CPU without AVX2.) */
 static void check_vector_kernels(const char *what, const hd_road *road, double kmh, double t_end, size_t n)
 {
+  enum { NCH = 8 };
+  sim_vector_force(1);
+  int avx2 = sim_vector_avx2();
+  sim_vector_force(-1);
+  if (!avx2) {
+    tap_ok(1, "%s, %g km/h: # SKIP the CPU has no AVX2, so only the baseline vector kernels run", what, kmh);
+    return;
+  }
   const hd_model_type *T = &hd_model_full_car_8dof;
-  hd_filter wk, lumbar, wm;
+  hd_filter wk, lumbar, wm, we;
   hd_weighting_filter("Wk", &wk);
   hd_weighting_filter("ISO2631-5", &lumbar);
   hd_weighting_filter("Wm", &wm);
+  hd_weighting_filter("We", &we);
   double cd[8] = {0}, cb[8] = {0};
   cd[4] = 1.0, cb[5] = 1.0;
   int od = output_index(T, "a_driver"), ob = output_index(T, "a_body");
-  hd_channel ch[6] = {{od, cd, &wk, 1, 0},     {od, cd, &lumbar, 0, 0}, {ob, cb, &wk, 1, 0},
-                      {ob, cb, &lumbar, 0, 0}, {od, cd, &wm, 1, 0},     {ob, cb, &wm, 0, 0}};
+  hd_channel ch[NCH] = {{od, cd, &wk, 1, 0},     {od, cd, &lumbar, 0, 0}, {ob, cb, &wk, 1, 0},
+                        {ob, cb, &lumbar, 0, 0}, {od, cd, &wm, 1, 0},     {ob, cb, &wm, 0, 0},
+                        {od, cd, &we, 1, 0},     {ob, cb, &we, 0, 0}};
   hd_model m;
   hd_model_init(&m, T, NULL, NULL);
-  hd_case c = {&m, road, kmh / 3.6, t_end, n, {0}, 0, ch, 6};
+  hd_case c = {&m, road, kmh / 3.6, t_end, n, {0}, 0, ch, NCH};
   hd_solver_default(&c.solver);
   hd_result r[2];
   hd_status st[2];
@@ -252,9 +263,9 @@ static void check_vector_kernels(const char *what, const hd_road *road, double k
   int same = st[0] == HD_OK && st[1] == HD_OK && ns == r[1].n_samples && r[0].n_steps == r[1].n_steps &&
              r[0].n_rhs == r[1].n_rhs && same_bits(r[0].t, r[1].t, ns) &&
              same_bits(r[0].out, r[1].out, ns * (size_t)T->n_output) &&
-             same_bits(r[0].chan, r[1].chan, ns * 6 * HD_CH_COUNT);
-  tap_ok(same, "%s, %g km/h: the same samples, outputs and channels to the bit with the %s vector kernels and the "
-         "baseline ones (%ld steps)", what, kmh, sim_vector_avx2() ? "AVX2" : "(absent) AVX2", r[0].n_steps);
+             same_bits(r[0].chan, r[1].chan, ns * NCH * HD_CH_COUNT);
+  tap_ok(same, "%s, %g km/h: the same samples, outputs and channels to the bit with the AVX2 vector kernels and the "
+         "baseline ones (%ld steps)", what, kmh, r[0].n_steps);
   hd_result_free(&r[0]);
   hd_result_free(&r[1]);
   hd_model_free(&m);
@@ -348,6 +359,11 @@ int main(void)
   hd_weighting_filter("Wm", &wm);
   hd_filter_discretise(&wm, 1e-3, 1, &st);
   tap_ok(st.n_modes == 0, "Wm's a-v transition has a double pole (Q = 1/2): the state-space form is used");
+  hd_filter we;
+  hd_weighting_filter("We", &we);
+  hd_filter_discretise(&we, 1e-3, 1, &st);
+  tap_ok(st.n_modes % 2 == 1, "We has an odd number of modes (%d; the vector kernels' check below uses it)",
+         st.n_modes);
 
   /* the weighting on the samples: over the thesis input, which jumps at
      every hump edge, and over a rigid tyre's envelope of 5 humps of 10 cm,
