@@ -254,6 +254,12 @@ hd_status hd_envelope_build(const hd_profile *surf, double R, double tol, hd_pro
   /* initial grid: every piece boundary (+-R, where the disc starts and
      stops reaching it) and a spacing of at most R/8 */
   size_t cap = 4 * surf->n + 8, nb = 0;
+  long budget = HD_ENVELOPE_BUDGET_BASE + HD_ENVELOPE_BUDGET_PER_PIECE * (long)surf->n;
+  /* every step of that spacing refines at least once (4 of the budget):
+     a road longer than the budget can walk (a gap of 1e45 m) is refused
+     here, as too long, before a step count could overflow an int */
+  if (!(4.0 * ceil((s1 - s0) / (R / 8.0)) <= (double)budget))
+    return HD_EINPUT;
   double *b = malloc(cap * sizeof *b);
   if (b == NULL)
     return HD_ENOMEM;
@@ -264,7 +270,6 @@ hd_status hd_envelope_build(const hd_profile *surf, double R, double tol, hd_pro
     b[nb++] = x + R;
   }
   qsort(b, nb, sizeof *b, compare_doubles);
-  long budget = HD_ENVELOPE_BUDGET_BASE + HD_ENVELOPE_BUDGET_PER_PIECE * (long)surf->n;
   hd_status st = HD_OK;
   node prev = make_node(surf, R, s0);
   if (push(&ns, prev) != HD_OK)

@@ -207,6 +207,9 @@ static void enveloping_error(lua_State *L, const char *what, hd_status st, doubl
   if (st == HD_EMAXITER)
     luaL_error(L, "%s: the effective road of this profile does not converge to %f m (kinks closer together than that?)",
                what, tol);
+  if (st == HD_EINPUT)
+    luaL_error(L, "%s: the road is too long for this input (more cells than the build's budget: shorten its gaps or "
+                  "lengths)", what);
   luaL_error(L, "%s: %s", what, hd_strerror(st));
 }
 
@@ -220,6 +223,9 @@ static void job_error(lua_State *L, const hd_track_job *job)
       luaL_error(L, "envelope: the road drops by more than the tyre radius %f m somewhere, so the tyre leaves it and its envelope is not continuous (use --input point, or a larger tyre)", job->size);
     if (st == HD_EMAXITER)
       luaL_error(L, "envelope: the tyre envelope of this profile does not converge to %f m (kinks closer together than that, at tyre radius %f m?)", job->tol, job->size);
+    if (st == HD_EINPUT && job->size > 0.0)
+      luaL_error(L, "envelope: the road is too long for a tyre envelope at tyre radius %f m (more steps of R/8 than its "
+                    "budget: shorten its gaps or lengths)", job->size);
     luaL_error(L, "envelope: out of memory or tyre radius %f not positive", job->size);
     break;
   case HD_TRACK_TANDEM:

@@ -763,6 +763,11 @@ static hd_status emit(const fitter *f, hd_profile *out[2])
    at most `spacing`, refined; then the profiles. */
 static hd_status fit(fitter *f, double s0, double s1, double spacing, hd_profile *out[2])
 {
+  /* every cell refines at least once (4 of the budget): a road longer
+     than the budget can walk (a gap of 1e45 m) is refused here, as too
+     long, before a step count could overflow an int */
+  if (!(4.0 * ceil((s1 - s0) / spacing) <= (double)f->budget))
+    return HD_EINPUT;
   double *grid = NULL;
   size_t ng = 0;
   hd_status st = make_grid(f, &grid, &ng);

@@ -35,7 +35,8 @@ double hd_dilation_at(const hd_profile *surface, double R, double s, double *slo
 #define HD_ENVELOPE_BUDGET_PER_PIECE 400L
 
 /* The envelope of surface as a profile (zero outside it); returns HD_OK,
-   HD_EINPUT (R <= 0), HD_ENOMEM, HD_EMAXITER (the refinement ran out of
+   HD_EINPUT (R <= 0, or a road longer than the refinement's budget can
+   walk at a spacing of R/8), HD_ENOMEM, HD_EMAXITER (the refinement ran out of
    its budget: a surface with more kinks, closer together, than tol can
    resolve) or HD_EDISCONT (the surface drops by more than R somewhere, so
    the tyre leaves it and the envelope is not continuous: e(s) has a

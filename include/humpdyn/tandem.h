@@ -80,7 +80,8 @@ double hd_footprint_at(const hd_profile *surface, double L, double s, double *dw
 
 /* The tandem's effective height and slope as two profiles on the same
    nodes (zero outside the surface's reach).  Returns HD_OK, HD_EINPUT
-   (hd_cam_check fails with L = infinity), HD_ENOMEM, HD_EMAXITER (the
+   (hd_cam_check fails with L = infinity, or a road longer than the
+   refinement's budget can walk in cells of a/8), HD_ENOMEM, HD_EMAXITER (the
    refinement ran out of its budget) or HD_EDISCONT (a wall higher than
    b_e: a cam's side meets it and the height jumps).  *err_bound gets the
    largest deviation found at the check points (height and slope). */
@@ -88,7 +89,8 @@ hd_status hd_tandem_build(const hd_profile *surface, const hd_cam *cam, double t
                           hd_profile *slope, double *err_bound);
 
 /* The fixed-footprint filter as a profile; returns HD_OK, HD_EINPUT
-   (L <= 0), HD_ENOMEM or HD_EMAXITER. */
+   (L <= 0, or a road longer than the budget can walk in cells of L/4),
+   HD_ENOMEM or HD_EMAXITER. */
 hd_status hd_footprint_build(const hd_profile *surface, double L, double tol, hd_profile *height, double *err_bound);
 
 #endif

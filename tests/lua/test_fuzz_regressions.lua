@@ -44,4 +44,17 @@ local desc = road.parse('measured{file="p.csv"}', { read_file = function() retur
 local ok, err = pcall(road.build, desc, "envelope", { tire_radius = 0.3 })
 T.ok(not ok and tostring(err):find("the tyre leaves it", 1, true), "the cliff profile's envelope is refused with a message", err)
 
+-- a gap of 8e45 m between sine bumps: the envelope's step count at R/8
+-- overflowed an int (UBSan, fuzz road); now the road is refused as too long
+local far = road.parse(read("tests/fuzz/road/long-gap-step-overflow.txt"))
+ok, err = pcall(road.build, far, "envelope", { tire_radius = 0.3 })
+T.ok(not ok and tostring(err):find("the road is too long for a tyre envelope", 1, true),
+     "a road with a gap of 8e45 m is refused for the envelope as too long", err)
+local tyre = require("hd.tyre").resolve { radius = 0.3 }
+for _, inp in ipairs({ "tandem", "footprint" }) do
+  ok, err = pcall(road.build, far, inp, { tyre = tyre })
+  T.ok(not ok and tostring(err):find("the road is too long for this input", 1, true),
+       "the same road is refused for the " .. inp .. " input as too long", err)
+end
+
 os.exit(T.done())
