@@ -62,6 +62,18 @@ function M.new()
   return { code = {}, names = {}, name_index = {}, consts = {}, const_index = {}, depth = 0, stores = 0 }
 end
 
+-- The 0-based index of text in list (with its index table), appended at
+-- its first use.
+local function intern(list, index, text)
+  local k = index[text]
+  if not k then
+    k = #list
+    list[k + 1] = text
+    index[text] = k
+  end
+  return k
+end
+
 -- Append the program that stores C expression text into w[slot]; false
 -- (and nothing appended) when the text is outside the machine's subset.
 function M.add(prog, slot, text)
@@ -91,22 +103,10 @@ function M.add(prog, slot, text)
     if not t then return false end
     pos = pos + 1
     if t.kind == "num" then
-      local k = prog.const_index[t.text]
-      if not k then
-        k = #prog.consts
-        prog.consts[k + 1] = t.text
-        prog.const_index[t.text] = k
-      end
-      push(OP.CONST, k); grow(1)
+      push(OP.CONST, intern(prog.consts, prog.const_index, t.text)); grow(1)
       return true
     elseif t.kind == "name" then
-      local k = prog.name_index[t.text]
-      if not k then
-        k = #prog.names
-        prog.names[k + 1] = t.text
-        prog.name_index[t.text] = k
-      end
-      push(OP.VAR, k); grow(1)
+      push(OP.VAR, intern(prog.names, prog.name_index, t.text)); grow(1)
       return true
     elseif t.text == "(" then
       if not expr() then return false end

@@ -32,18 +32,10 @@ void hd_case_result_free(hd_case_result *out)
   memset(out, 0, sizeof *out);
 }
 
-static int count_contacts(const hd_model_type *T)
-{
-  int n = 0;
-  for (int k = 0; k < T->n_event; k++)
-    n += T->event_kinds[k] == 1;
-  return n;
-}
-
 /* The value rows of a case, every value NAN. */
 static hd_status reset_values(hd_case_result *out, const hd_case_spec *spec)
 {
-  out->n_contacts = count_contacts(spec->type);
+  out->n_contacts = hd_model_contact_laws(spec->type, NULL);
   out->n_seats = spec->n_seats;
   out->n_rows = spec->n_outputs + spec->n_channels + out->n_contacts + spec->n_seats;
   size_t n = (size_t)(out->n_rows > 0 ? out->n_rows : 1) * HD_METRIC_COUNT;

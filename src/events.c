@@ -16,6 +16,17 @@ static void eval_events(sim_ctx *s, double t, const double *y, double *g)
   s->m->type->events(y, s->u, s->ud, s->m->w, g);
 }
 
+/* The switching functions at time x of the step's interpolant into g
+   (the first call checks the step's second derivatives once). */
+static void g_interpolated(sim_ctx *s, double x, double *g, double ta, double tb, const double *y0, const double *f0,
+                           const double *a0, const double *y1, const double *f1, const double *a1, int *finite)
+{
+  if (*finite < 0)
+    *finite = sim_finite_pair(s->n_state, a0, a1);
+  sim_interpolate(s->n_state, ta, tb, x, y0, f0, a0, y1, f1, a1, *finite, s->yi);
+  eval_events(s, x, s->yi, g);
+}
+
 /* The switching functions at time x of the step's interpolant, kept in a
    path (pt: times, pg: their values, *np of them): a time met again (the
    left and right wheels of a symmetric car take the same iterates) is not
@@ -28,12 +39,9 @@ static const double *g_on_path(sim_ctx *s, double x, double *pt, double *pg, int
   for (int i = *np - 1; i >= 0; i--)
     if (pt[i] == x)
       return pg + (size_t)i * (size_t)ne;
-  if (*finite < 0)
-    *finite = sim_finite_pair(s->n_state, a0, a1);
-  sim_interpolate(s->n_state, ta, tb, x, y0, f0, a0, y1, f1, a1, *finite, s->yi);
   int i = *np < cap ? (*np)++ : cap - 1; /* full: the last entry is overwritten */
   double *g = pg + (size_t)i * (size_t)ne;
-  eval_events(s, x, s->yi, g);
+  g_interpolated(s, x, g, ta, tb, y0, f0, a0, y1, f1, a1, finite);
   pt[i] = x;
   return g;
 }
@@ -54,10 +62,7 @@ static double bisect(sim_ctx *s, int k, double ta, double tb, const double *y0, 
   for (int it = 0; it < SIM_BISECTIONS && hi - lo > 1e-13 * (1.0 + fabs(hi)); it++) {
     double mid = 0.5 * (lo + hi), *g = s->path_g + (size_t)it * (size_t)ne;
     if (it >= *n_path || s->path_t[it] != mid) {
-      if (*finite < 0)
-        *finite = sim_finite_pair(s->n_state, a0, a1);
-      sim_interpolate(s->n_state, ta, tb, mid, y0, f0, a0, y1, f1, a1, *finite, s->yi);
-      eval_events(s, mid, s->yi, g);
+      g_interpolated(s, mid, g, ta, tb, y0, f0, a0, y1, f1, a1, finite);
       s->path_t[it] = mid;
       *n_path = it + 1;
     }

@@ -118,13 +118,14 @@ static int model_info(lua_State *L)
   set_strings(L, "output_names", t->output_names, t->n_output);
   set_strings(L, "output_units", t->output_units, t->n_output);
   set_strings(L, "check_messages", t->check_messages, t->check_messages ? t->n_check : 0);
-  lua_newtable(L); /* the switching functions of contact laws, in order (a result's contact rows) */
-  for (int k = 0, q = 0; t->event_kinds != NULL && k < t->n_event; k++)
-    if (t->event_kinds[k] == 1) {
-      lua_pushstring(L, t->event_names[k]);
-      lua_rawseti(L, -2, ++q);
-    }
-  lua_setfield(L, -2, "contact_laws");
+  {
+    /* the switching functions of contact laws, in order (a result's contact rows) */
+    const char **laws = lua_newuserdatauv(L, (size_t)(t->n_event > 0 ? t->n_event : 1) * sizeof *laws, 0);
+    int n = hd_model_contact_laws(t, laws);
+    lua_insert(L, -2); /* the list under the info table while it is filled */
+    set_strings(L, "contact_laws", laws, n);
+    lua_remove(L, -2);
+  }
   lua_createtable(L, t->n_param, 0);
   for (int i = 0; t->param_defaults != NULL && i < t->n_param; i++) {
     lua_pushnumber(L, t->param_defaults[i]);

@@ -261,15 +261,8 @@ static void enc_table(lua_State *L, sbuf *b, int idx, int depth)
     if (!first)
       sb_chr(L, b, ',');
     first = 0;
-    size_t kl = strlen(strs[i]);
-    if (hd_rtext_is_name(strs[i], kl)) {
-      sb_add(L, b, strs[i], kl);
-    } else {
-      sb_chr(L, b, '[');
-      enc_string(L, b, strs[i], kl);
-      sb_chr(L, b, ']');
-    }
-    sb_chr(L, b, '=');
+    hd_rtext_key(b, strs[i], strlen(strs[i]));
+    sb_check(L, b);
     lua_pushstring(L, strs[i]);
     lua_rawget(L, idx);
     enc_value(L, b, lua_gettop(L), depth + 1);
@@ -325,29 +318,44 @@ static int l_encode(lua_State *L)
   return 1;
 }
 
+/* One journal line "KEY\tRECORD\tCHECK\n" appended to b: the key (a
+   string at index ki), the record of the value at vi (with texts, a
+   string is the text of a record encoded already), and the checksum of
+   the two. */
+static void add_journal_line(lua_State *L, sbuf *b, int ki, int vi, int texts)
+{
+  size_t kl, start = b->n;
+  const char *key = luaL_checklstring(L, ki, &kl);
+  sb_add(L, b, key, kl);
+  sb_chr(L, b, '\t');
+  if (texts && lua_type(L, vi) == LUA_TSTRING) {
+    size_t tl;
+    const char *text = lua_tolstring(L, vi, &tl);
+    sb_add(L, b, text, tl);
+  } else {
+    enc_value(L, b, vi, 0);
+  }
+  char check[24];
+  snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p + start, b->n - start));
+  sb_str(L, b, check);
+}
+
 /* journal_line(key, v) -> "KEY\tRECORD\tCHECK\n" */
 static int l_journal_line(lua_State *L)
 {
-  size_t kl;
-  const char *key = luaL_checklstring(L, 1, &kl);
+  luaL_checklstring(L, 1, NULL);
   luaL_checkany(L, 2);
   lua_settop(L, 2);
   sbuf *b = sbuf_new(L);
-  sb_add(L, b, key, kl);
-  sb_chr(L, b, '\t');
-  enc_value(L, b, 2, 0);
-  char check[24];
-  snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p, b->n));
-  sb_str(L, b, check);
+  add_journal_line(L, b, 1, 2, 0);
   lua_pushlstring(L, b->p, b->n);
   return 1;
 }
 
-/* journal_lines(list [, prefix]) -> prefix and the lines
-   "KEY\tRECORD\tCHECK\n" of the entries {key, value} of list, in one
-   text: a table value encoded, a string the text of a record encoded
-   already (a study's results, written by the workers in C:
-   src/caserecord.c) */
+/* journal_lines(list [, prefix]) -> prefix and the lines of the entries
+   {key, value} of list (add_journal_line), in one text: a table value
+   encoded, a string the text of a record encoded already (a study's
+   results, written by the workers in C: src/caserecord.c) */
 static int l_journal_lines(lua_State *L)
 {
   luaL_checktype(L, 1, LUA_TTABLE);
@@ -371,20 +379,7 @@ static int l_journal_lines(lua_State *L)
     luaL_checktype(L, e, LUA_TTABLE);
     lua_rawgeti(L, e, 1);
     lua_rawgeti(L, e, 2);
-    size_t kl, start = b->n;
-    const char *key = luaL_checklstring(L, -2, &kl);
-    sb_add(L, b, key, kl);
-    sb_chr(L, b, '\t');
-    if (lua_type(L, -1) == LUA_TSTRING) {
-      size_t tl;
-      const char *text = lua_tolstring(L, -1, &tl);
-      sb_add(L, b, text, tl);
-    } else {
-      enc_value(L, b, lua_gettop(L), 0);
-    }
-    char check[24];
-    snprintf(check, sizeof check, "\t%016llx\n", (unsigned long long)fnv64(b->p + start, b->n - start));
-    sb_str(L, b, check);
+    add_journal_line(L, b, e + 1, e + 2, 1);
     lua_settop(L, 3);
   }
   lua_pushlstring(L, b->p ? b->p : "", b->n);

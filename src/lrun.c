@@ -162,7 +162,7 @@ typedef struct run_ctx {
   atomic_int finished; /* the background pool has returned */
   int counters;        /* results carry the solver's counters */
   int records;         /* results as their records' texts (written by the workers) */
-  const char **contact_laws; /* the model's contact laws, in order (records) */
+  const char **contact_laws; /* the model's contact laws, in order (a result's contact rows) */
   size_t n_run;
 } run_ctx;
 
@@ -484,15 +484,13 @@ static void push_rows(lua_State *L, const hd_case_result *res, int first, int n,
 static void push_contacts(lua_State *L, const run_ctx *ctx, const run_case *rc)
 {
   const hd_case_result *res = &rc->res;
-  int row = rc->spec.n_outputs + rc->spec.n_channels, q = 0;
+  int row = rc->spec.n_outputs + rc->spec.n_channels;
   lua_newtable(L);
-  for (int k = 0; k < ctx->type->n_event; k++) {
-    if (ctx->type->event_kinds[k] != 1)
-      continue;
+  for (int q = 0; q < res->n_contacts; q++) {
     push_metrics(L, hd_case_values(res, row + q), HD_SRC_CONTACT);
-    lua_pushstring(L, ctx->type->event_names[k]);
+    lua_pushstring(L, ctx->contact_laws[q]);
     lua_setfield(L, -2, "name");
-    lua_rawseti(L, -2, ++q);
+    lua_rawseti(L, -2, q + 1);
   }
   lua_setfield(L, -2, "contact");
 }
@@ -575,13 +573,8 @@ static run_ctx *prepare(lua_State *L, int *threads)
   ctx->counters = lua_isnil(L, -1) || lua_toboolean(L, -1);
   lua_pop(L, 1);
   ctx->records = opt_bool(L, 1, "records");
-  if (ctx->records) {
-    ctx->contact_laws = alloc(L, (size_t)ctx->type->n_event + 1, sizeof *ctx->contact_laws);
-    int q = 0;
-    for (int k = 0; ctx->type->event_kinds != NULL && k < ctx->type->n_event; k++)
-      if (ctx->type->event_kinds[k] == 1)
-        ctx->contact_laws[q++] = ctx->type->event_names[k];
-  }
+  ctx->contact_laws = alloc(L, (size_t)ctx->type->n_event + 1, sizeof *ctx->contact_laws);
+  hd_model_contact_laws(ctx->type, ctx->contact_laws);
   *threads = opt_int(L, 1, "threads", 1);
   if (*threads <= 0)
     *threads = hd_pool_cpus();

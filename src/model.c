@@ -58,3 +58,15 @@ const char *hd_model_check_message(const hd_model_type *type, int check)
     return NULL;
   return type->check_messages[check - 1];
 }
+
+int hd_model_contact_laws(const hd_model_type *type, const char **names)
+{
+  int n = 0;
+  for (int k = 0; type->event_kinds != NULL && k < type->n_event; k++)
+    if (type->event_kinds[k] == 1) {
+      if (names != NULL)
+        names[n] = type->event_names[k];
+      n++;
+    }
+  return n;
+}

@@ -95,7 +95,9 @@ void hd_rtext_string(hd_rtext *t, const char *s, size_t n)
   hd_rtext_char(t, '"');
 }
 
-int hd_rtext_is_name(const char *s, size_t n)
+/* A table key that may be written bare: a Lua name that is not a
+   reserved word. */
+static int is_name(const char *s, size_t n)
 {
   if (n == 0 || !((s[0] >= 'a' && s[0] <= 'z') || (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_'))
     return 0;
@@ -119,7 +121,7 @@ int hd_rtext_is_name(const char *s, size_t n)
 
 void hd_rtext_key(hd_rtext *t, const char *s, size_t n)
 {
-  if (hd_rtext_is_name(s, n)) {
+  if (is_name(s, n)) {
     hd_rtext_add(t, s, n);
   } else {
     hd_rtext_char(t, '[');

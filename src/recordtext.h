@@ -30,9 +30,7 @@ void hd_rtext_char(hd_rtext *t, char c);
 void hd_rtext_integer(hd_rtext *t, long long v);
 void hd_rtext_float(hd_rtext *t, double x);
 void hd_rtext_string(hd_rtext *t, const char *s, size_t n);
-/* May the key be written bare (a name, not a reserved word)? */
-int hd_rtext_is_name(const char *s, size_t n);
-/* A string key and its '=': bare or ["..."]. */
+/* A string key and its '=': bare (a name, not a reserved word) or ["..."]. */
 void hd_rtext_key(hd_rtext *t, const char *s, size_t n);
 
 #endif

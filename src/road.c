@@ -37,7 +37,7 @@ void hd_profile_free(hd_profile *pr)
 
 /* A cubic's polynomial in x = s - s0 from its Hermite data (value and
    slope at both ends): the same cubic, in the form the simulator reads
-   (src/piece.h's hd_piece_cubic). */
+   (src/piece.h's hd_piece_read). */
 static void cubic_polynomial(hd_piece *p)
 {
   double h = p->s1 - p->s0, z0 = p->c[0], d0 = p->c[1], z1 = p->c[2], d1 = p->c[3];

@@ -63,7 +63,7 @@ typedef struct sim_ctx {
   double *yi;               /* scratch state for the bisection */
   double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
                                (SIM_BISECTIONS and SIM_BISECTIONS n_event) */
-  double *ill_t, *ill_g;    /* the same for the Illinois iterates of contacts (events.c) */
+  double *ill_t, *ill_g;    /* the same for the Illinois iterates of one-sided laws (events.c) */
   int events_started;
   /* the channels weighed on the samples afterwards (sim_weigh_samples):
      the breakpoints noted so far (in ws->brk), the outputs' scratch, and

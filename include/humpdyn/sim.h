@@ -47,6 +47,11 @@ void hd_model_free(hd_model *m);
    parameters, or NULL when the model has no such message. */
 const char *hd_model_check_message(const hd_model_type *type, int check);
 
+/* The model's contact laws (switching functions of kind 1, in their order:
+   a case result's contact rows): their count, and their names into names
+   (room for type->n_event) unless it is NULL. */
+int hd_model_contact_laws(const hd_model_type *type, const char **names);
+
 typedef enum hd_stepper {
   HD_RK2, HD_RK4, HD_RKF45, HD_RKCK, HD_RK8PD, HD_RK1IMP, HD_RK2IMP, HD_RK4IMP,
   HD_BSIMP, HD_MSADAMS, HD_MSBDF, HD_STEPPER_COUNT
