@@ -5,6 +5,7 @@
 ** outputs, the channels' values and, where asked, the exact jerk.
 */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "sim_impl.h"
@@ -154,15 +155,35 @@ void sim_interpolate(int n, double ta, double tb, double t, const double *y0, co
   interpolate(n, ta, tb, t, y0, f0, a0, y1, f1, a1, finite, out);
 }
 
-/* Whether every second derivative at both ends of a step is finite.  (Not
-   one of the AVX2 kernels: a1 was just stored element by element, and
-   wide loads of it would stall on those stores; measured slower.) */
+/* Whether every y[i] is finite, by its exponent bits: (e << 52) + (1 << 52)
+   reaches the sign bit only for e = 0x7ff (an infinity or a NaN).  Integer
+   operations, two elements at a time (SSE2's width: the baseline's), and
+   no branch per element: the driver asks twice per step, the samples once. */
+typedef uint64_t v2u __attribute__((vector_size(16)));
+int sim_all_finite(const double *y, int n)
+{
+  const uint64_t exp_bits = UINT64_C(0x7ff) << 52, one = UINT64_C(1) << 52;
+  const v2u ve = {exp_bits, exp_bits}, vo = {one, one};
+  v2u acc = {0, 0};
+  int i = 0;
+  for (; i + 2 <= n; i += 2) {
+    v2u b;
+    memcpy(&b, y + i, sizeof b);
+    acc |= (b & ve) + vo;
+  }
+  uint64_t bad = acc[0] | acc[1];
+  for (; i < n; i++) {
+    uint64_t b;
+    memcpy(&b, y + i, sizeof b);
+    bad |= (b & exp_bits) + one;
+  }
+  return (bad >> 63) == 0;
+}
+
+/* Whether every second derivative at both ends of a step is finite. */
 int sim_finite_pair(int n, const double *a0, const double *a1)
 {
-  int finite = 1;
-  for (int i = 0; i < n; i++)
-    finite &= isfinite(a0[i]) && isfinite(a1[i]);
-  return finite;
+  return sim_all_finite(a0, n) && sim_all_finite(a1, n);
 }
 
 /* The projections of a step's ends on each channel's coefficients, for

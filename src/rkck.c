@@ -10,12 +10,14 @@
 ** order, the step-size rule of gsl_odeiv2_control_standard with a_y = 1,
 ** a_dydt = 0), so it gives the same bits as GSL's: the reproduction's
 ** numbers do not move.  tests/unit/rkck.c checks it against GSL step by
-** step.  Other steppers still run through GSL.
+** step (tests/unit/fastpath.c).  Other steppers still run through GSL.
 **
 ** Cash, J. R. and Karp, A. H. (1990), ACM TOMS 16, 201-222.
 */
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "sim_impl.h"
 
@@ -85,20 +87,81 @@ void sim_rkck_step(sim_ctx *s, double t, double h, const double *restrict y, con
   rkck_step(s, t, h, y, k1, yout, yerr, k);
 }
 
-/* The step-size rule of GSL's standard control for a method of order ord
-   (5 for Cash-Karp): the largest ratio of the error to rtol |y| + atol
-   decides; returns GSL_ODEIV_HADJ_DEC (the step is rejected, *h is the
-   smaller one to try), _INC (*h may grow) or _NIL.  yp is dy/dt at the
-   step's start (weight 0 here, kept so the sum is GSL's). */
-int sim_std_hadjust(int n, unsigned ord, double atol, double rtol, const double *y, const double *yerr,
-                    const double *yp, double *h)
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4i __attribute__((vector_size(32)));
+
+/* The largest ratio of |yerr| to D0 = rtol (a_y |y| + a_dydt |h yp|) + atol,
+   GSL's standard control's measure (a_y = 1, a_dydt = 0: the second term
+   is kept, so a non-finite yp makes that element's ratio NaN as in GSL).
+   Four elements at a time: the ratios are the same quotients, and a
+   maximum does not depend on the order it is taken in; a NaN ratio is
+   passed over, as by GSL's `r > rmax`.  The body of error_ratio's callers
+   (sim_impl.h, HD_KERNEL). */
+static HD_KERNEL double error_ratio(int n, double atol, double rtol, double h_old, const double *y,
+                                    const double *yerr, const double *yp)
 {
-  const double a_y = 1.0, a_dydt = 0.0, S = 0.9, h_old = *h;
+  const double a_y = 1.0, a_dydt = 0.0;
+  const v4i sign = {INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX};
+  v4d vmax = {DBL_MIN, DBL_MIN, DBL_MIN, DBL_MIN};
+  const v4d vrt = {rtol, rtol, rtol, rtol}, vat = {atol, atol, atol, atol}, vh = {h_old, h_old, h_old, h_old};
+  const v4d vay = {a_y, a_y, a_y, a_y}, vad = {a_dydt, a_dydt, a_dydt, a_dydt};
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    v4d vy, ve, vp;
+    memcpy(&vy, y + i, sizeof vy), memcpy(&ve, yerr + i, sizeof ve), memcpy(&vp, yp + i, sizeof vp);
+    const v4d ay = (v4d)((v4i)vy & sign), hp = (v4d)((v4i)(vh * vp) & sign);
+    const v4d D0 = vrt * (vay * ay + vad * hp) + vat;
+    const v4d r = (v4d)((v4i)ve & sign) / (v4d)((v4i)D0 & sign);
+    const v4i gt = r > vmax;
+    vmax = (v4d)(((v4i)r & gt) | ((v4i)vmax & ~gt));
+  }
   double rmax = DBL_MIN;
-  for (int i = 0; i < n; i++) {
+  for (int k = 0; k < 4; k++)
+    rmax = vmax[k] > rmax ? vmax[k] : rmax;
+  for (; i < n; i++) {
     const double D0 = rtol * (a_y * fabs(y[i]) + a_dydt * fabs(h_old * yp[i])) + atol;
     const double r = fabs(yerr[i]) / fabs(D0);
     rmax = r > rmax ? r : rmax;
+  }
+  return rmax;
+}
+
+#if HD_HAVE_AVX2
+HD_TARGET_AVX2 static double error_ratio_avx2(int n, double atol, double rtol, double h_old, const double *y,
+                                              const double *yerr, const double *yp)
+{
+  return error_ratio(n, atol, rtol, h_old, y, yerr, yp);
+}
+#endif
+
+/* The step-size rule of GSL's standard control for a method of order ord
+   (5 for Cash-Karp): the largest ratio of the error to rtol |y| + atol
+   decides (error_ratio); returns GSL_ODEIV_HADJ_DEC (the step is
+   rejected, *h is the smaller one to try), _INC (*h may grow) or _NIL.
+   yp is dy/dt at the step's start (weight 0 here, kept so the sum is
+   GSL's). */
+int sim_std_hadjust(int n, unsigned ord, double atol, double rtol, const double *y, const double *yerr,
+                    const double *yp, double *h)
+{
+  const double S = 0.9, h_old = *h;
+  double rmax;
+#if HD_HAVE_AVX2
+  if (sim_vector_avx2())
+    rmax = error_ratio_avx2(n, atol, rtol, h_old, y, yerr, yp);
+  else
+#endif
+    rmax = error_ratio(n, atol, rtol, h_old, y, yerr, yp);
+  /* the factor is clamped to [0.2, 5] where S / rmax^(1/q) lies outside:
+     far enough outside (by a relative 1e-6, above any rounding of pow and
+     the division) the clamp is known without calling pow (ord 5 only) */
+  const int cash_karp = ord == 5;
+  if (cash_karp && rmax > 1845.28125 * (1.0 + 1e-6)) { /* (S / 0.2)^5 */
+    *h = 0.2 * h_old;
+    return GSL_ODEIV_HADJ_DEC;
+  }
+  if (cash_karp && rmax < 3.4012224e-05 * (1.0 - 1e-6)) { /* (S / 5)^6 */
+    *h = 5.0 * h_old;
+    return GSL_ODEIV_HADJ_INC;
   }
   if (rmax > 1.1) {
     double r = S / pow(rmax, 1.0 / ord);

@@ -17,6 +17,7 @@
 ** included, lives in an hd_workspace kept from case to case.
 */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -196,14 +197,6 @@ static hd_status note_switch(sim_ctx *s, double ts, double t0, double t1, const 
 
 /* ---------------------------------------------------------------- steps */
 
-static int all_finite(const double *y, int n)
-{
-  for (int i = 0; i < n; i++)
-    if (!isfinite(y[i]))
-      return 0;
-  return 1;
-}
-
 /* A numerical failure at time t; fmt has one %g-like conversion for t. */
 static hd_status fail(hd_result *r, const char *fmt, double t)
 {
@@ -250,7 +243,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
       memcpy(ytry, y, (size_t)n * sizeof(double));
       st = gsl_odeiv2_step_apply(step, t, hh, ytry, yerr, f, NULL, sys);
     }
-    if (st != GSL_SUCCESS || !all_finite(ytry, n)) {
+    if (st != GSL_SUCCESS || !sim_all_finite(ytry, n)) {
       if (so->hfixed > 0.0)
         return fail(sp->r, "the stepper failed at t = %.9g s (non-finite state: unstable parameters?)", t);
       *h = 0.5 * hh;
@@ -276,7 +269,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     }
     double tn = last ? target : t + hh;
     sim_func(tn, ytry, ftry, s);
-    if (!all_finite(ftry, n))
+    if (!sim_all_finite(ftry, n))
       return fail(sp->r, "non-finite derivative at t = %.9g s (unstable parameters?)", tn);
     sim_second_derivative(s, tn, ytry, ftry, atry);
     if (s->n_event > 0) {
@@ -351,7 +344,7 @@ static hd_status run_segment_evolve(sim_ctx *s, sampler *sp, gsl_odeiv2_driver *
     unsigned long fails = d->e->failed_steps;
     int st = gsl_odeiv2_evolve_apply(d->e, d->c, d->s, sys, &t, target, h, y);
     sp->r->n_rejected += (long)(d->e->failed_steps - fails);
-    if (st != GSL_SUCCESS || !all_finite(y, n))
+    if (st != GSL_SUCCESS || !sim_all_finite(y, n))
       return fail(sp->r, "the multistep solver failed at t = %.9g s", t0);
     if (so->hmax > 0.0 && *h > so->hmax)
       *h = so->hmax;

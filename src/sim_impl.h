@@ -176,6 +176,8 @@ double sim_sample_time(const sampler *sp, size_t k);
 void sim_record(sampler *sp, size_t k, double t, const double *y, const double *xdd);
 void sim_interpolate(int n, double ta, double tb, double t, const double *y0, const double *f0, const double *a0,
                      const double *y1, const double *f1, const double *a1, int finite, double *out);
+/* whether every y[i] is finite (the driver's states and derivatives) */
+int sim_all_finite(const double *y, int n);
 int sim_finite_pair(int n, const double *a0, const double *a1);
 void sim_sample_step(sampler *sp, double ta, double tb, const double *y0, const double *f0, const double *a0,
                      const double *y1, const double *f1, const double *a1);
