@@ -361,19 +361,21 @@ static HD_KERNEL void chan_advance(chan_filter *cf, const mode_weights *w, doubl
 }
 
 /* A part of a sample interval: its length and the weights over it (the
-   modes' for the group's filter, the running mean's). */
+   modes' for the group's filter, the running mean's where the
+   quadratures are kept). */
 typedef struct part {
   double h;
   mode_weights w;
   double mE, mW[4];
 } part;
 
-static void part_of(part *pt, int kind, const hd_filter_step *fs, double h)
+static void part_of(part *pt, int kind, int quad, const hd_filter_step *fs, double h)
 {
   pt->h = h;
   if (kind == 1)
     weights_over(fs, h, &pt->w);
-  mean_weights(h, &pt->mE, pt->mW);
+  if (quad) /* (only the quadratures' running mean reads them) */
+    mean_weights(h, &pt->mE, pt->mW);
 }
 
 /* From (a0, j0) at the start of a part (NULL: the whole sample interval
@@ -444,7 +446,7 @@ static HD_KERNEL void weigh_kind(int kind, int quad, int ng, const int *idx, int
     /* breakpoints inside the interval (the state-space form spans them) */
     for (; kind != 2 && b < n_brk && brk[b * rec] < t1; b++) {
       double tb = brk[b * rec];
-      part_of(&pt, kind, fs, tb - ts);
+      part_of(&pt, kind, quad, fs, tb - ts);
       for (int g = 0; g < ng; g++) {
         const double *p = brk + b * rec + 1 + 4 * idx[g];
         piece(&cf[g], &Q[g], quad, &pt, dt, a0[g], j0[g], p[0], p[1], &y[g], &yd[g]);
@@ -455,7 +457,7 @@ static HD_KERNEL void weigh_kind(int kind, int quad, int ng, const int *idx, int
       ts = tb;
     }
     if (ts != t0)
-      part_of(&pt, kind, fs, t1 - ts);
+      part_of(&pt, kind, quad, fs, t1 - ts);
     for (int g = 0; g < ng; g++) {
       const double *v = v0[g] + (k + 1) * stride;
       double a1 = v[HD_CH_A], j1 = v[HD_CH_Q4];

@@ -426,7 +426,7 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    Illinois iterates (SIM_BISECTIONS (ne + 1) each)), ints for the
    channels' offsets, the active laws, the repeated inputs and the slope
    inputs, and the per-input pointers (the segment's piece, the end of its
-   soft run, the piece read last; the track). */
+   soft run, the piece read last; the track; the runs remembered). */
 static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int ne, int nc, int no)
 {
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
@@ -450,6 +450,11 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   if (tp == NULL)
     return HD_ENOMEM;
   ws->tracks = tp;
+  sim_run_cache *rc = hd_grow(ws->runs, &ws->runs_cap, np, sizeof *rc);
+  if (rc == NULL)
+    return HD_ENOMEM;
+  ws->runs = rc;
+  memset(rc, 0, np * sizeof *rc); /* a new case: its road's pieces */
   if (nc > 0) {
     hd_filter_step *st = hd_grow(ws->steps, &ws->steps_cap, (size_t)nc, sizeof *st);
     if (st == NULL)
@@ -593,6 +598,7 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->run_last = ws->pieces + (ni > 0 ? ni : 1);
   s->hint = s->run_last + (ni > 0 ? ni : 1);
   s->track = ws->tracks;
+  s->runs = ws->runs;
   sim_setup_offsets(s);
 
   size_t nseg = sim_segment_ends(s, ws);

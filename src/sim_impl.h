@@ -35,6 +35,15 @@ typedef struct sim_channels {
 /* The most bisections locating one switch (events.c). */
 #define SIM_BISECTIONS 100
 
+/* Per input, what wheels.c remembers from segment to segment of a case:
+   the soft run of pieces found last (first .. last, NULL: none yet), and
+   the two runs compared last and whether they are alike. */
+typedef struct sim_run_cache {
+  const hd_piece *first, *last;
+  const hd_piece *cmp_a, *cmp_b;
+  int cmp_alike;
+} sim_run_cache;
+
 /* One case being integrated. */
 typedef struct sim_ctx {
   const hd_case *c;
@@ -53,6 +62,7 @@ typedef struct sim_ctx {
   int *deriv;               /* per input: it reads its height profile's derivative (an effective slope) */
   const hd_piece **run_last; /* per input: the last piece of the soft run its piece starts, or NULL */
   const hd_piece **hint;    /* per input: the piece of that run it read last (wheels.c's run_piece) */
+  sim_run_cache *runs;      /* per input: the soft run found last, the runs compared last (wheels.c) */
   int global;               /* evaluate inputs by position (no segments) */
   double *u, *ud, *udd;
   long n_rhs, n_jac, n_accel;
@@ -105,6 +115,8 @@ struct hd_workspace {
   size_t pieces_cap;
   const hd_profile **tracks;
   size_t tracks_cap;
+  sim_run_cache *runs;
+  size_t runs_cap;
   double *ends;
   size_t ends_cap;
   double *scale;

@@ -74,6 +74,7 @@ void hd_workspace_free(hd_workspace *ws)
   free(ws->ints);
   free(ws->pieces);
   free(ws->tracks);
+  free(ws->runs);
   free(ws->ends);
   free(ws->scale);
   free(ws->scratch);

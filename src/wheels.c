@@ -236,6 +236,21 @@ static int same_run(const hd_piece *a, const hd_piece *a_last, const hd_piece *b
   return 1;
 }
 
+/* same_run for input j, remembering its last answer: the segments of a
+   case meet the same two runs again and again (a run spans many of them),
+   and comparing two long runs piece by piece at every segment is what the
+   answer saves. */
+static int runs_alike(sim_ctx *s, int j, const hd_piece *a, const hd_piece *a_last, const hd_piece *b,
+                      const hd_piece *b_last)
+{
+  sim_run_cache *rc = &s->runs[j];
+  if (rc->cmp_a != a || rc->cmp_b != b) {
+    rc->cmp_a = a, rc->cmp_b = b;
+    rc->cmp_alike = same_run(a, a_last, b, b_last);
+  }
+  return rc->cmp_alike;
+}
+
 /* The segment's plan (see eval_inputs), with the constant inputs' values
    set, at time tm inside it.  Inputs are copied only from one of the same
    kind (height or derivative) that reads the same piece, or the same run
@@ -246,10 +261,9 @@ static void plan_inputs(sim_ctx *s, double tm)
 {
   s->n_live = s->n_copy = 0;
   for (int j = 0; j < s->n_input; j++) {
-    const hd_piece *pj = s->piece[j], *lj = soft_run_last(s->track[j], pj);
+    const hd_piece *pj = s->piece[j], *lj = s->run_last[j];
     int deriv = derivative_of_height(s->m, s->c->road, j, s->track[j]);
     s->deriv[j] = deriv;
-    s->run_last[j] = lj;
     s->hint[j] = pj;
     if (constant_piece(pj) && lj == NULL) {
       input_value(pj, deriv, s->v, s->v * tm - s->off[j], &s->u[j], &s->ud[j], &s->udd[j]);
@@ -260,7 +274,7 @@ static void plan_inputs(sim_ctx *s, double tm)
       int i = s->live[k] < 0 ? -s->live[k] - 1 : s->live[k];
       const hd_piece *li = s->run_last[i];
       if (same_bits(s->off[i], s->off[j]) && s->deriv[i] == deriv && (li == NULL) == (lj == NULL) &&
-          (lj == NULL ? same_piece(s->piece[i], pj) : same_run(s->piece[i], li, pj, lj)))
+          (lj == NULL ? same_piece(s->piece[i], pj) : runs_alike(s, j, s->piece[i], li, pj, lj)))
         from = i;
     }
     if (from >= 0) {
@@ -299,9 +313,20 @@ void sim_select_pieces(sim_ctx *s, double tm)
   for (int j = 0; j < s->n_input; j++) {
     const hd_profile *pr = s->track[j];
     long k = hd_profile_find(pr, s->v * tm - s->off[j]);
+    sim_run_cache *rc = &s->runs[j];
+    const hd_piece *pk = k < 0 ? NULL : &pr->pieces[k];
+    if (pk != NULL && pr->soft && rc->first != NULL && pk >= rc->first && pk <= rc->last) {
+      /* in the run the last segment found (runs are maximal: the same run) */
+      s->piece[j] = rc->first;
+      s->run_last[j] = rc->first == rc->last ? NULL : rc->last;
+      continue;
+    }
     while (k > 0 && hd_profile_soft_join(pr, (size_t)k))
       k--; /* the start of a run of smoothly joined pieces (run_piece) */
     s->piece[j] = k < 0 ? NULL : &pr->pieces[k];
+    s->run_last[j] = soft_run_last(pr, s->piece[j]);
+    if (s->piece[j] != NULL && pr->soft)
+      rc->first = s->piece[j], rc->last = s->run_last[j] != NULL ? s->run_last[j] : s->piece[j];
   }
   plan_inputs(s, tm);
 }
