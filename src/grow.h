@@ -17,4 +17,9 @@
    unchanged then). */
 void *hd_grow(void *a, size_t *cap, size_t need, size_t size);
 
+/* hd_grow for an array whose contents are not kept (a case's result
+   arrays, rewritten whole): a larger one is a new block, the old one
+   freed, so nothing is copied; on failure NULL, a and *cap unchanged. */
+void *hd_grow_fresh(void *a, size_t *cap, size_t need, size_t size);
+
 #endif

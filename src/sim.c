@@ -398,7 +398,7 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
       r->cap[k] = 0;
       continue;
     }
-    double *a = hd_grow(*arr[k], &r->cap[k], want[k], sizeof *a);
+    double *a = hd_grow_fresh(*arr[k], &r->cap[k], want[k], sizeof *a); /* every sample rewritten */
     if (a == NULL)
       return HD_ENOMEM;
     *arr[k] = a;
