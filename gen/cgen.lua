@@ -563,6 +563,39 @@ local function emit_rhs(w, ctx)
     "The right-hand side dx/dt of x = [q, qdot] in element-force form.")
 end
 
+-- The variants of rhs, state_accel and outputs where every bilinear law
+-- is at ratio 1 (its kink inactive: event_mask says 0 for every kind-0
+-- switching function): each bilinear select is its first branch, which is
+-- then the same number as its second (k x against beta k x + (1 - beta) k
+-- x0), so the simulator runs these at the same bits without the selects.
+-- Only for a model with bilinear laws and not a large one (its functions
+-- are printed in pieces; it keeps one of each).
+local VARIANT = "_bilinear_off"
+local function has_variant(ctx)
+  return not ctx.large and next(ctx.memo.bilinear_selects or {}) ~= nil
+end
+
+local function variant_roots(ctx, roots)
+  local picked = ctx.memo.bilinear_selects
+  return ctx.g:collapse(roots, function(n) return picked[n] end)
+end
+
+local function emit_variants(w, ctx)
+  if not has_variant(ctx) then return end
+  local why = "\nThe variant where every bilinear law is at ratio 1 (each its first branch)."
+  emit_function(w, ctx,
+    "rhs" .. VARIANT .. "(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict w, double *restrict dxdt)",
+    { "x", "u", "ud", "w" }, variant_roots(ctx, ctx.rhs), "The right-hand side dx/dt (rhs)." .. why)
+  emit_function(w, ctx,
+    "state_accel" .. VARIANT .. "(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict udd, const double *restrict w, const double *restrict f, double *restrict xdd)",
+    { "x", "u", "ud", "udd", "w", "f" }, variant_roots(ctx, ctx.state_accel), "The second time derivative of the state (state_accel)." .. why)
+  if #ctx.out > 0 then
+    emit_function(w, ctx,
+      "outputs" .. VARIANT .. "(const double *restrict x, const double *restrict u, const double *restrict ud,\n    const double *restrict w, double *restrict y)",
+      { "x", "u", "ud", "w" }, variant_roots(ctx, ctx.out), "The named outputs (outputs)." .. why)
+  end
+end
+
 local function emit_jacobian(w, ctx)
   local N = 2 * #ctx.model.coords
   local nnz = 0
@@ -687,6 +720,10 @@ local function emit_descriptor(w, ctx, opts)
   w:line(".event_mask = event_mask,")
   w:line(".precompute = precompute, .input_geometry = input_geometry, .rhs = rhs,")
   w:line(".jacobian = jacobian, .state_accel = state_accel, .outputs = outputs,")
+  if has_variant(ctx) then
+    w:line(".rhs%s = rhs%s, .state_accel%s = state_accel%s,", VARIANT, VARIANT, VARIANT, VARIANT)
+    if #ctx.out > 0 then w:line(".outputs%s = outputs%s,", VARIANT, VARIANT) end
+  end
   w:pop("};")
   if opts.standalone then
     w:blank()
@@ -740,6 +777,7 @@ function M.generate(model, opts)
   emit_state_accel(w, ctx)
   emit_events(w, ctx)
   emit_outputs(w, ctx)
+  emit_variants(w, ctx)
   if ctx.large then w:line("#endif"); w:line("#if !defined(HD_PART) || HD_PART == 1"); w:blank() end
   emit_descriptor(w, ctx, opts)
   if ctx.large then w:line("#endif") end

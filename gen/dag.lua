@@ -322,6 +322,60 @@ function G:emit_pieces(roots, size)
   return out, n_slot, flops
 end
 
+-- The roots of a variant of a function in which every select that
+-- collapse(node) picks is its first branch (c >= d ? a : b -> a): the
+-- variant where those selects' two branches are known to be the same
+-- number (a bilinear law at ratio 1, gen/lower.lua).  The nodes above a
+-- collapsed select are built anew with the same operands in the same
+-- order (no normalisation: a sum keeps its terms, even a zero one, a
+-- product its operand order), so every other operation is the same and
+-- the variant gives the bits of the original wherever the branches
+-- agree.  A new node keeps its original's local name.
+function G:collapse(roots, collapse)
+  local map, count = {}, #self.nodes
+  local function get(n) return map[n] or n end
+  local function raw(key, fields, like)
+    local n = intern(self, key, fields)
+    if n.id > count and not n.local_name then n.local_name = like.local_name end
+    return n
+  end
+  for id = 1, count do
+    local n, m = self.nodes[id], nil
+    if n.op == "sum" then
+      local terms, parts, changed = {}, {}, false
+      for i, t in ipairs(n.terms) do
+        local c = get(t[2])
+        changed = changed or c ~= t[2]
+        terms[i] = { t[1], c }
+        parts[i] = (t[1] > 0 and "+" or "-") .. c.id
+      end
+      if changed then m = raw("S:" .. table.concat(parts, ","), { op = "sum", terms = terms }, n) end
+    elseif n.op == "mul" then
+      local a, b = get(n.a), get(n.b)
+      if a ~= n.a or b ~= n.b then m = raw("M:" .. a.id .. "," .. b.id, { op = "mul", a = a, b = b }, n) end
+    elseif n.op == "neg" or n.op == "call" then
+      local a = get(n.arg)
+      if a ~= n.arg then
+        m = n.op == "neg" and raw("N:" .. a.id, { op = "neg", arg = a }, n)
+            or raw("F:" .. n.fname .. "," .. a.id, { op = "call", fname = n.fname, arg = a }, n)
+      end
+    elseif n.op == "select" then
+      if collapse(n) then
+        m = get(n.a)
+      else
+        local c, d, a, b = get(n.c), get(n.d), get(n.a), get(n.b)
+        if c ~= n.c or d ~= n.d or a ~= n.a or b ~= n.b then
+          m = raw("Q:" .. c.id .. "," .. d.id .. "," .. a.id .. "," .. b.id, { op = "select", c = c, d = d, a = a, b = b }, n)
+        end
+      end
+    end
+    if m ~= nil and m ~= n then map[n] = m end
+  end
+  local out = {}
+  for i, r in ipairs(roots) do out[i] = { r[1], get(r[2]) } end
+  return out
+end
+
 -- The C expression of a node with no locals (for one-off expressions).
 function G:render(n) return render(n, 0, {}) end
 

@@ -317,6 +317,7 @@ local function base_force(ctx, el, law)
     end
     local c, thr = bilinear_switch(ctx, el, law)
     f = g:select(c, thr, f, below)
+    memo(ctx, "bilinear_selects")[f] = true -- (cgen.lua's variant at ratio 1)
   end
   return f
 end
@@ -459,6 +460,7 @@ local function force_slope(ctx, el)
       local _, kb = coef_node(ctx, el.coef * law.base.beta)
       local c, thr = bilinear_switch(ctx, el, law.base)
       node = g:select(c, thr, knode, kb)
+      memo(ctx, "bilinear_selects")[node] = true
     end
   end
   for _, stop in ipairs(law.stops) do

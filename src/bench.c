@@ -61,7 +61,9 @@ double hd_bench_rhs_ns(const hd_model *m, long calls)
     return NAN;
   }
   fill_states(x, nx, u, nu);
-  void (*rhs)(const double *, const double *, const double *, const double *, double *) = m->type->rhs;
+  /* the function a case at these parameters runs (hd_model_bilinear_off) */
+  void (*rhs)(const double *, const double *, const double *, const double *, double *) =
+      hd_model_bilinear_off(m) ? m->type->rhs_bilinear_off : m->type->rhs;
   double acc = 0.0, t0 = now();
   for (long c = 0; c < calls; c++) {
     int k = (int)(c & (NSTATES - 1));

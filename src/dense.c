@@ -54,7 +54,7 @@ void sim_record(sampler *sp, size_t k, double t, const double *y, const double *
   for (int j = 0; j < s->n_input; j++)
     r->u[k * (size_t)s->n_input + (size_t)j] = s->u[j];
   double *out = r->out + k * (size_t)s->n_output;
-  s->m->type->outputs(y, s->u, s->ud, s->m->w, out);
+  s->outputs(y, s->u, s->ud, s->m->w, out);
   if (r->x != NULL)
     memcpy(r->x + k * (size_t)s->n_model, y, (size_t)s->n_model * sizeof(double));
   int need_jerk = 0;

@@ -60,7 +60,7 @@ static int jac(double t, const double y[], double *dfdy, double dfdt[], void *pa
     for (int i = 0; i < nm; i++)
       memcpy(dfdy + (size_t)i * N, s->jbuf + (size_t)i * nm, (size_t)nm * sizeof(double));
     double *f = s->jbuf + (size_t)nm * nm;
-    s->m->type->rhs(y, s->u, s->ud, s->m->w, f);
+    s->rhs(y, s->u, s->ud, s->m->w, f);
     sim_channel_jacobian(&s->cs, y, f, dfdy, dfdt);
   }
   s->n_jac++;
@@ -72,7 +72,7 @@ static int jac(double t, const double y[], double *dfdy, double dfdt[], void *pa
 void sim_second_derivative(sim_ctx *s, double t, const double *y, const double *f, double *xdd)
 {
   sim_eval_inputs_all(s, t);
-  s->m->type->state_accel(y, s->u, s->ud, s->udd, s->m->w, f, xdd);
+  s->state_accel(y, s->u, s->ud, s->udd, s->m->w, f, xdd);
   if (s->cs.states)
     sim_channel_accel(&s->cs, y, f, xdd);
   s->n_accel++;
@@ -106,7 +106,7 @@ static hd_status note_breakpoint(sim_ctx *s, double t, double te, const double *
   }
   double *b = ws->brk + (s->n_brk - 1) * rec, *out = s->bout;
   sim_eval_inputs(s, te);
-  s->m->type->outputs(y, s->u, s->ud, s->m->w, out);
+  s->outputs(y, s->u, s->ud, s->m->w, out);
   for (int c = 0; c < cs->n; c++) {
     b[1 + 4 * c + 2 * side] = out[cs->ch[c].output];
     b[2 + 4 * c + 2 * side] = sim_channel_input(cs, &cs->ch[c], xdd);
@@ -511,6 +511,12 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   }
   s->c = c;
   s->m = m;
+  /* the functions the case runs: without the bilinear selects where
+     every bilinear law is at ratio 1 (the same numbers, model.h) */
+  int bilinear_off = hd_model_bilinear_off(m);
+  s->rhs = bilinear_off ? T->rhs_bilinear_off : T->rhs;
+  s->state_accel = bilinear_off ? T->state_accel_bilinear_off : T->state_accel;
+  s->outputs = bilinear_off && T->outputs_bilinear_off != NULL ? T->outputs_bilinear_off : T->outputs;
   s->n_dof = T->n_dof;
   s->n_model = 2 * T->n_dof;
   s->n_input = T->n_input;

@@ -48,6 +48,12 @@ typedef struct sim_run_cache {
 typedef struct sim_ctx {
   const hd_case *c;
   const hd_model *m;
+  /* the model's functions this case runs (its type's, or their
+     *_bilinear_off variants: hd_model_bilinear_off) */
+  void (*rhs)(const double *x, const double *u, const double *ud, const double *w, double *dxdt);
+  void (*state_accel)(const double *x, const double *u, const double *ud, const double *udd, const double *w,
+                      const double *f, double *xdd);
+  void (*outputs)(const double *x, const double *u, const double *ud, const double *w, double *y);
   int n_dof, n_state, n_input, n_output;
   int n_model;              /* 2 n_dof */
   sim_channels cs;
@@ -205,7 +211,7 @@ void sim_event_stats(sim_ctx *s, hd_result *r, double ta, double tb);
 static inline void sim_deriv(sim_ctx *s, double t, const double *y, double *f)
 {
   sim_eval_inputs(s, t);
-  s->m->type->rhs(y, s->u, s->ud, s->m->w, f);
+  s->rhs(y, s->u, s->ud, s->m->w, f);
   if (s->cs.states)
     sim_channel_rhs(&s->cs, y, f);
   s->n_rhs++;

@@ -26,15 +26,15 @@ check-asan: deps-test
 	BUILD=build-asan HUMPDYN=build-asan/humpdyn ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 sh tests/run.sh --no-references
 
-# C unit tests link the C core (no Lua host: the bindings are src/l*.c) and
-# the generated models.
+# C unit tests link the C core (no Lua host: the bindings are src/l*.c),
+# the generated models and their table (a test may walk every built-in one).
 UNIT_SRC := $(sort $(wildcard tests/unit/*.c))
 UNIT_BIN := $(patsubst tests/unit/%.c,$(B)/tests/unit_%,$(UNIT_SRC))
 LIB_OBJ := $(filter-out $(B)/obj/main.o $(B)/obj/registry.o $(B)/obj/l%.o,$(CORE_OBJ))
 
-$(B)/tests/unit_%: tests/unit/%.c tests/unit/tap.h $(LIB_OBJ) $(MODEL_OBJ)
+$(B)/tests/unit_%: tests/unit/%.c tests/unit/tap.h $(LIB_OBJ) $(MODEL_OBJ) $(B)/models/registry.o
 	@mkdir -p $(@D)
-	$(CC) $(WARN) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) -MF $(B)/tests/unit_$*.d -o $@ $< $(LIB_OBJ) $(MODEL_OBJ) $(LDLIBS)
+	$(CC) $(WARN) $(CPPFLAGS) $(CFLAGS) $(DEPFLAGS) -MF $(B)/tests/unit_$*.d -o $@ $< $(LIB_OBJ) $(MODEL_OBJ) $(B)/models/registry.o $(LDLIBS)
 
 
 # A sharded study on a real single-node Slurm cluster (needs root; CI).

@@ -18,7 +18,7 @@
 #ifndef HUMPDYN_MODEL_H
 #define HUMPDYN_MODEL_H
 
-#define HD_MODEL_ABI 2
+#define HD_MODEL_ABI 3
 
 /* The optimisation level of a function of a large model's generated code
    that runs seldom (precompute: once per case; the Jacobian: implicit
@@ -104,6 +104,16 @@ typedef struct hd_model_type {
   void (*event_mask)(const double *w, int *active);
   /* The named outputs at state x. */
   void (*outputs)(const double *x, const double *u, const double *ud, const double *w, double *y);
+  /* rhs, state_accel and outputs where every bilinear law is at ratio 1
+     (event_mask 0 for every kind-0 switching function): each bilinear
+     law's select is its first branch, the same number as its second
+     there, so the numbers are the same without the selects.  NULL where
+     the model has no bilinear law (or is large), or for outputs without
+     outputs; the simulator picks them per case (hd_model_bilinear_off). */
+  void (*rhs_bilinear_off)(const double *x, const double *u, const double *ud, const double *w, double *dxdt);
+  void (*state_accel_bilinear_off)(const double *x, const double *u, const double *ud, const double *udd,
+                                   const double *w, const double *f, double *xdd);
+  void (*outputs_bilinear_off)(const double *x, const double *u, const double *ud, const double *w, double *y);
 } hd_model_type;
 
 #endif

@@ -52,6 +52,12 @@ const char *hd_model_check_message(const hd_model_type *type, int check);
    (room for type->n_event) unless it is NULL. */
 int hd_model_contact_laws(const hd_model_type *type, const char **names);
 
+/* Whether m runs its type's *_bilinear_off functions: the type has them
+   and every bilinear law is at ratio 1 at m's parameters (event_mask 0
+   for every kind-0 switching function), so they give the same numbers as
+   rhs, state_accel and outputs, without the bilinear selects. */
+int hd_model_bilinear_off(const hd_model *m);
+
 typedef enum hd_stepper {
   HD_RK2, HD_RK4, HD_RKF45, HD_RKCK, HD_RK8PD, HD_RK1IMP, HD_RK2IMP, HD_RK4IMP,
   HD_BSIMP, HD_MSADAMS, HD_MSBDF, HD_STEPPER_COUNT
