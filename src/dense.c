@@ -51,16 +51,12 @@ void sim_record(sampler *sp, size_t k, double t, const double *y, const double *
   const sim_channels *cs = &s->cs;
   sim_eval_inputs(s, t);
   r->t[k] = t;
-  for (int j = 0; j < s->n_input; j++)
-    r->u[k * (size_t)s->n_input + (size_t)j] = s->u[j];
+  memcpy(r->u + k * (size_t)s->n_input, s->u, (size_t)s->n_input * sizeof *s->u);
   double *out = r->out + k * (size_t)s->n_output;
   s->outputs(y, s->u, s->ud, s->m->w, out);
   if (r->x != NULL)
     memcpy(r->x + k * (size_t)s->n_model, y, (size_t)s->n_model * sizeof(double));
-  int need_jerk = 0;
-  for (int c = 0; c < cs->n; c++)
-    need_jerk |= cs->ch[c].exact_jerk;
-  if (need_jerk) {
+  if (sp->need_jerk) {
     /* the exact jerk: the second derivative of the state at the sample */
     sim_func(t, y, sp->fs, s);
     sim_second_derivative(s, t, y, sp->fs, sp->as);

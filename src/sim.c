@@ -618,6 +618,9 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   sp.next = 0;
   sp.dt = c->t_end / (double)(ns - 1);
   sp.yi = yi;
+  sp.need_jerk = 0;
+  for (int k = 0; k < nc; k++)
+    sp.need_jerk |= c->channels[k].exact_jerk;
 
   ws->sys.function = sim_func;
   ws->sys.jacobian = jac;

@@ -101,6 +101,7 @@ typedef struct sampler {
   double dt;
   double *yi;      /* interpolated state */
   double *fs, *as; /* derivative and second derivative at a sample (exact jerk) */
+  int need_jerk;   /* some channel samples the exact jerk */
   /* the step being sampled, for the channels' jerk from its interpolant:
      per channel the projections on its coefficients of the velocities,
      accelerations and jerks at both ends (6 each) */
