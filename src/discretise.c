@@ -163,8 +163,12 @@ static void closure(int m, const double *A, unsigned char *reach)
 static void phi_functions(double complex x, double complex phi[5])
 {
   static const double inv_fact[5] = {1.0, 1.0, 0.5, 1.0 / 6.0, 1.0 / 24.0};
-  double ax = cabs(x);
-  if (ax < 2.0) {
+  /* |x| < 2, decided by |x|^2 where it is clear by far more than the
+     rounding of either (hypot, which cabs calls, costs more than the rest
+     of a small x's weights), else by cabs as always */
+  double r2 = creal(x) * creal(x) + cimag(x) * cimag(x);
+  int small = r2 < 4.0 * (1.0 - 1e-12) ? 1 : r2 > 4.0 * (1.0 + 1e-12) ? 0 : cabs(x) < 2.0;
+  if (small) {
     /* the terms fall faster than 2^-n: stop below the last bit of 1/24 */
     double complex term = 1.0 / 24.0, sum = 0.0;
     for (int n = 0; n < 40 && creal(term) * creal(term) + cimag(term) * cimag(term) > 1e-36; n++) {
