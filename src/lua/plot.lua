@@ -310,7 +310,13 @@ end
 -- Is text a whole output of its kind (a complete SVG or PNG)?
 local PNG_SIG, PNG_END = "\137PNG\r\n\26\n", "\0\0\0\0IEND\174\66\96\130"
 local function complete(name, text)
-  if name:match("%.svg$") then return text:match("</svg>%s*$") ~= nil end
+  if name:match("%.svg$") then
+    -- text:match("</svg>%s*$"), from the end: the pattern, unanchored,
+    -- was tried at every byte of a figure of a few hundred kB
+    local e = #text
+    while e > 0 and text:find("^%s", e) do e = e - 1 end
+    return text:sub(e - 5, e) == "</svg>"
+  end
   if name:match("%.png$") then return text:sub(1, 8) == PNG_SIG and text:sub(-12) == PNG_END end
   return true
 end
