@@ -31,6 +31,7 @@
 
 #include "humpdyn/interrupt.h"
 #include "humpdyn/status.h"
+#include "lalloc.h"
 #include "lguard.h"
 #include "lhost.h"
 
@@ -169,6 +170,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "%s: cannot create the Lua state: not enough memory\n", progname);
     return 2;
   }
+  hd_lalloc *pool = hd_lalloc_install(L); /* small blocks from free lists (src/lalloc.c) */
   lua_pushcfunction(L, msghandler);
   lua_pushcfunction(L, pmain);
   lua_pushinteger(L, argc);
@@ -184,5 +186,6 @@ int main(int argc, char **argv)
       code = 2;
   }
   lua_close(L);
+  hd_lalloc_free(pool);
   return code;
 }

@@ -1,0 +1,23 @@
+/*
+** src/lalloc.h: the Lua state's allocator (internal; src/lalloc.c).
+**
+**   lua_State *L = luaL_newstate();
+**   hd_lalloc *pool = hd_lalloc_install(L);  (NULL: Lua's own allocator stays)
+**   ... lua_close(L); hd_lalloc_free(pool);
+*/
+#ifndef HD_LALLOC_H
+#define HD_LALLOC_H
+
+#include <lua.h>
+
+typedef struct hd_lalloc hd_lalloc;
+
+/* Make L allocate through a new pool of small blocks (blocks L holds
+   already are freed through it too, which the pool allows); NULL when
+   out of memory or under AddressSanitizer (L keeps its allocator). */
+hd_lalloc *hd_lalloc_install(lua_State *L);
+
+/* Free the pool's memory: after lua_close of the state it serves. */
+void hd_lalloc_free(hd_lalloc *a);
+
+#endif
