@@ -10,7 +10,8 @@
 --
 --   rhs_ns_generated, rhs_ns_handwritten, rhs_ns_appendix_b, rhs_ns_matrix
 --       ns per right-hand-side call of the thesis 8-DOF model over the same
---       1024 states: generated code, the best right-hand side written by
+--       1024 states: generated code (the function a case at these
+--       parameters runs: at beta = 1 rhs_bilinear_off), the best right-hand side written by
 --       hand (src/handwritten.c: constants precomputed, each force once, no
 --       division), Appendix B transcribed as printed (a division per
 --       equation), the matrix engine; all with the same compiler flags.
