@@ -39,10 +39,10 @@ struct hd_lalloc {
   slab *slabs;
 };
 
-/* The class of a small size (1 .. MAX_SMALL): class c holds (c + 1) GRAIN bytes. */
+/* The class of a small size (0 .. MAX_SMALL): class c holds (c + 1) GRAIN bytes. */
 static int class_of(size_t size)
 {
-  return (int)((size - 1) / GRAIN);
+  return size == 0 ? 0 : (int)((size - 1) / GRAIN);
 }
 
 /* A block of class c: from its list, else carved from a slab. */

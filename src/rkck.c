@@ -9,8 +9,8 @@
 ** same arithmetic, operation for operation (each stage's sum in GSL's
 ** order, the step-size rule of gsl_odeiv2_control_standard with a_y = 1,
 ** a_dydt = 0), so it gives the same bits as GSL's: the reproduction's
-** numbers do not move.  tests/unit/rkck.c checks it against GSL step by
-** step (tests/unit/fastpath.c).  Other steppers still run through GSL.
+** numbers do not move.  tests/unit/fastpath.c checks it against GSL, to
+** the bit.  Other steppers still run through GSL.
 **
 ** Cash, J. R. and Karp, A. H. (1990), ACM TOMS 16, 201-222.
 */
