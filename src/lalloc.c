@@ -109,6 +109,7 @@ hd_lalloc *hd_lalloc_install(lua_State *L)
 {
 #if defined(__SANITIZE_ADDRESS__)
   (void)L;
+  (void)allocate; /* (built, not installed: AddressSanitizer checks malloc's blocks) */
   return NULL;
 #else
   hd_lalloc *a = calloc(1, sizeof *a);
