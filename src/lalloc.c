@@ -54,7 +54,7 @@ static void *obtain(hd_lalloc *a, int c)
     return p;
   }
   size_t bytes = (size_t)(c + 1) * GRAIN;
-  if ((size_t)(a->end - a->bump) < bytes) {
+  if (a->bump == NULL || (size_t)(a->end - a->bump) < bytes) {
     slab *s = malloc(SLAB);
     if (s == NULL)
       return NULL;
