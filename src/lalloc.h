@@ -12,9 +12,9 @@
 
 typedef struct hd_lalloc hd_lalloc;
 
-/* Make L allocate through a new pool of small blocks (blocks L holds
-   already are freed through it too, which the pool allows); NULL when
-   out of memory or under AddressSanitizer (L keeps its allocator). */
+/* Make L allocate through a new pool of small blocks (the blocks L holds
+   already, from malloc, go back to free through it); NULL when out of
+   memory or under AddressSanitizer (L keeps its allocator). */
 hd_lalloc *hd_lalloc_install(lua_State *L);
 
 /* Free the pool's memory: after lua_close of the state it serves. */
