@@ -6,6 +6,7 @@
 ** (hd_model_bilinear_off), and at another ratio they are not the same
 ** functions (so the comparison can fail).
 */
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,7 +81,8 @@ int main(void)
       tap_ok(bad == 0, "%s: the bilinear-off variants give rhs's, state_accel's and outputs' bits at 2000 random points (%d differ)",
              T->name, bad);
     } else {
-      tap_ok(1, "%s: a bilinear law is not at ratio 1 at the defaults: its cases run the general functions", T->name);
+      /* (a diagnostic, not a check: the beta = 0.6 checks below cover this path) */
+      printf("# %s: a bilinear law is not at ratio 1 at the defaults, its cases run the general functions\n", T->name);
     }
     hd_model_free(&m);
   }
