@@ -12,7 +12,8 @@
 **       channel = {output=, coef={...}, filter=NAME|nil, quadratures=bool,
 **                  exact_jerk=bool, spine2004=bool}
 **       solver = {stepper=, rtol=, atol=, h0=, hmax=, hfixed=, breakpoints=, dense=,
-**                 max_steps=, channel_atol=, channel_states=0|1, gsl_only=0|1}
+**                 max_steps=, channel_atol=, channel_states=0|1, gsl_only=0|1,
+**                 predict_switches=0|1}
 **       -> list of results {status=, message=, n_rhs=, ..., cpu_s=,
 **            metrics = {[k] = {vdv=, peak=, jerk=, rms=}},   (catalogue keys
 **            channels = {[k] = {vdv_w=, ...}},                 of each source,
@@ -303,6 +304,7 @@ static void read_solver(lua_State *L, int idx, hd_solver *so)
   so->channel_atol = opt_num(L, idx, "channel_atol", so->channel_atol);
   so->channel_states = opt_int(L, idx, "channel_states", so->channel_states);
   so->gsl_only = opt_int(L, idx, "gsl_only", so->gsl_only);
+  so->predict_switches = opt_int(L, idx, "predict_switches", so->predict_switches);
 }
 
 /* The case's output indices for the thesis's metrics (field metrics). */

@@ -205,6 +205,41 @@ static hd_status fail(hd_result *r, const char *fmt, double t)
   return HD_ENUMERIC;
 }
 
+/* Where a step from t of length h should end so as not to cross a
+   one-sided law's switch (a contact, a stop, a contact damper's pull
+   limit: event kinds 1 and 2) that the chord of the last accepted step
+   (its switching functions gp at tp, g0 at t) puts inside it: 95 % of the
+   way to the earliest such crossing, t + h if none.  A trial across such
+   a switch meets the law's kink and is rejected, often several times,
+   until a short enough step crosses it (then the switch is located and
+   the step redone to end there).  Ending the step just short of the
+   predicted crossing lets the next one cross it by a little, at its
+   first try; on the ride model it halves the rejected steps and roughly
+   the errors against rtol 1e-10 (tests/lua/test_ride.lua).  A crossing
+   predicted within 5 % of the step's start is left to the old way (the
+   chord points into a switch just located): cutting there would only
+   make tiny steps.  Bilinear laws (kind 0) are left out: the
+   thesis-faithful reproduction's steps are those it was checked with. */
+#define PREDICT_SHORT 0.95 /* of the way to the predicted crossing */
+static double predicted_switch(const sim_ctx *s, double t, double h)
+{
+  const int *kinds = s->m->type->event_kinds;
+  double dt = t - s->tp, best = t + h;
+  if (!(dt > 0.0))
+    return best;
+  for (int k = 0; k < s->n_event; k++) {
+    if (kinds[k] == 0 || !s->active[k]) /* (a law that is no kink here: nothing to avoid) */
+      continue;
+    double g0 = s->g0[k], slope = (g0 - s->gp[k]) / dt;
+    if (!(slope != 0.0) || (g0 >= 0.0) == (g0 + slope * h >= 0.0))
+      continue;
+    double tau = -g0 / slope * PREDICT_SHORT;
+    if (tau > 0.05 * h && t + tau < best)
+      best = t + tau;
+  }
+  return best;
+}
+
 /* Single-step methods: our loop over gsl_odeiv2_step_apply, or over our
    own Cash-Karp step (src/rkck.c: the same bits, a third of the cost)
    when `stages` is not NULL.  y, f hold the state and its derivative at t
@@ -219,6 +254,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
   const double t0 = t;
   int started_right = 0; /* this step starts at a located switch (note_switch) */
   sim_segment_events(s, sp->r, t, y);
+  s->have_gp = 0; /* (the inputs may jump at a breakpoint: no chord across it) */
   while (t < tb) {
     if (sp->r->n_steps + sp->r->n_rejected >= so->max_steps)
       return fail(sp->r, "more than the step limit at t = %.9g s (a stiff or unstable case: try --stepper msbdf)", t);
@@ -231,7 +267,12 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     double hh = so->hfixed > 0.0 ? so->hfixed : *h;
     if (so->hmax > 0.0 && hh > so->hmax)
       hh = so->hmax;
-    int last = 0;
+    int last = 0, cut = 0;
+    if (s->have_gp && so->predict_switches && so->hfixed <= 0.0) {
+      double tc = predicted_switch(s, t, hh);
+      if (tc < t + hh)
+        hh = tc - t, cut = 1;
+    }
     if (t + 1.0001 * hh >= target) {
       hh = target - t;
       last = 1;
@@ -263,8 +304,9 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
           return fail(sp->r, "step size underflow at t = %.9g s", t);
         continue;
       }
-      /* a short final step says little about the next one: keep the old h then */
-      if (!last || hnew > *h)
+      /* a short final step, or one cut short at a predicted switch, says
+         little about the next one: keep the old h then */
+      if (!(last || cut) || hnew > *h)
         *h = hnew;
     }
     double tn = last ? target : t + hh;
@@ -294,6 +336,8 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
         }
       }
       sim_event_stats(s, sp->r, t, tn);
+      memcpy(s->gp, s->g0, (size_t)s->n_event * sizeof(double));
+      s->tp = t, s->have_gp = 1;
       memcpy(s->g0, s->g1, (size_t)s->n_event * sizeof(double));
       if (tn >= cap)
         cap = HUGE_VAL;
@@ -423,7 +467,8 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    channels are appended; the Cash-Karp stages (6 n); the channels'
    projections (6 nc), the outputs, and a contact switch's two states and
    derivatives (note_switch); the paths of the bisection and of the
-   Illinois iterates (SIM_BISECTIONS (ne + 1) each)), ints for the
+   Illinois iterates (SIM_BISECTIONS (ne + 1) each), the switching
+   functions at the last step's start (ne)), ints for the
    channels' offsets, the active laws, the repeated inputs and the slope
    inputs, and the per-input pointers (the segment's piece, the end of its
    soft run, the piece read last; the track; the runs remembered). */
@@ -432,7 +477,7 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   size_t jsize = nc > 0 ? (size_t)nm * (size_t)(nm + 1) : 0;
   size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
               (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne) +
-              (size_t)2 * SIM_BISECTIONS * (size_t)(ne + 1);
+              (size_t)2 * SIM_BISECTIONS * (size_t)(ne + 1) + (size_t)ne;
   size_t nint = (size_t)(2 * nc + ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
@@ -561,6 +606,8 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->path_g = s->path_t + SIM_BISECTIONS;
   s->ill_t = s->path_g + (size_t)SIM_BISECTIONS * (size_t)ne;
   s->ill_g = s->ill_t + SIM_BISECTIONS;
+  s->gp = s->ill_g + (size_t)SIM_BISECTIONS * (size_t)ne;
+  s->have_gp = 0;
   s->cs.ch = c->channels;
   s->cs.n = nc;
   s->cs.states = c->solver.channel_states && nc > 0;

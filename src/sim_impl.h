@@ -76,6 +76,8 @@ typedef struct sim_ctx {
   int n_event;
   int *active;              /* which are real kinks at this case's parameters */
   double *g0, *g1, *gm;     /* at the step start, end, and a bisection point */
+  double *gp, tp;           /* at the last accepted step's start tp (gp, have_gp: sim.c's predicted_switch) */
+  int have_gp;
   double *yi;               /* scratch state for the bisection */
   double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
                                (SIM_BISECTIONS and SIM_BISECTIONS n_event) */

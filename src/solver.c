@@ -57,6 +57,7 @@ void hd_solver_default(hd_solver *s)
   s->channel_atol = 1e-6;
   s->channel_states = 0;
   s->gsl_only = 0;
+  s->predict_switches = 1;
 }
 
 hd_workspace *hd_workspace_new(void)

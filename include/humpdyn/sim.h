@@ -84,6 +84,9 @@ typedef struct hd_solver {
                           jerks (the model's own steps) */
   int gsl_only;        /* 1: every stepper through GSL, the default Cash-Karp too (it runs in our
                           own loop, src/rkck.c, with GSL's arithmetic: the tests compare the two) */
+  int predict_switches; /* 1 (default): a single-step method's step ends a little short of a
+                           one-sided law's switch that the last step's chord predicts inside it
+                           (sim.c's predicted_switch); 0: it tries the step across it */
 } hd_solver;
 
 void hd_solver_default(hd_solver *s);

@@ -237,6 +237,59 @@ do
     "the time each contact spends off (%d lift-offs) is within 1e-3 of rtol 1e-10's (worst %.1e, %s)", lifts, worst, what))
 end
 
+-- a step that the last step's chord says would cross a one-sided law's
+-- switch ends 5 % short of the crossing (sim.c's predicted_switch), where
+-- it used to be tried across it and rejected until short enough.  Against
+-- rtol 1e-10, over the driver's and the body's metrics and weighted
+-- channels on trains where tyres and the seat lift off, its errors are
+-- smaller than those of the steps tried across (the median and the 99th
+-- percentile, relative, of 360 numbers), with fewer right-hand sides
+-- (measured: the median 8.2e-7 -> 4.9e-7, the 99th percentile 7.1e-5 ->
+-- 4.1e-6; 12 % fewer right-hand sides, 44 % fewer rejected steps)
+do
+  local trains = { "circular{n=10, height=0.10, gap_ratio=1, tire_radius=0.381}",
+                   "circular{n=5, height=0.075, gap_ratio=3, tire_radius=0.381}" }
+  local speeds = { 6, 14, 30, 50, 74, 98 }
+  local errs, rhs, rejected = { on = {}, off = {} }, { on = 0, off = 0 }, { on = 0, off = 0 }
+  local function rel(x, v) return math.abs(x - v) / math.max(math.abs(v), 1e-3) end
+  for _, tr in ipairs(trains) do
+    local args = { "--road", tr, "--input", "tandem", "--tire-radius", "0.381", "--window", "passage", "--units", "si",
+                   "-j", "1" }
+    local spec = cases.from_args(args, model)
+    local chans = cases.channels(spec, { "a_driver", "a_body" }, "Wk")
+    local opts = { metrics = { "a_driver", "a_body" }, channels = chans }
+    local runs = {}
+    runs.on = cases.run(spec, speeds, opts)
+    spec.solver.predict_switches = 0
+    runs.off = cases.run(spec, speeds, opts)
+    spec.solver.predict_switches = nil
+    spec.solver.rtol, spec.solver.atol = 1e-10, 1e-13
+    local ref = cases.run(spec, speeds, opts)
+    for _, way in ipairs({ "on", "off" }) do
+      for i = 1, #speeds do
+        local r, e = runs[way][i], ref[i]
+        assert(r.status == 0 and e.status == 0, r.message or e.message)
+        rhs[way], rejected[way] = rhs[way] + r.n_rhs, rejected[way] + r.n_rejected
+        for q, m in ipairs(e.metrics) do
+          for k, v in pairs(m) do table.insert(errs[way], rel(r.metrics[q][k], v)) end
+        end
+        for q, ch in ipairs(e.channels) do
+          for k, v in pairs(ch) do
+            if k ~= "jerk_exact" and r.channels[q][k] then table.insert(errs[way], rel(r.channels[q][k], v)) end
+          end
+        end
+      end
+    end
+  end
+  local function pct(t, p) table.sort(t) return t[math.max(1, math.floor(p * #t + 0.5))] end
+  local m_on, m_off, p_on, p_off = pct(errs.on, 0.5), pct(errs.off, 0.5), pct(errs.on, 0.99), pct(errs.off, 0.99)
+  T.ok(#errs.on == #errs.off and #errs.on > 300 and m_on < m_off and p_on < p_off, string.format(
+    "steps ended short of a predicted switch are closer to rtol 1e-10 than steps tried across it (%d numbers: median %.2g against %.2g, 99th percentile %.2g against %.2g)",
+    #errs.on, m_on, m_off, p_on, p_off))
+  T.ok(rhs.on < 0.9 * rhs.off and rejected.on < 0.7 * rejected.off, string.format(
+    "with fewer right-hand sides (%d against %d) and rejected steps (%d against %d)", rhs.on, rhs.off, rejected.on, rejected.off))
+end
+
 local _ = road
 local _d = derive
 return T.done()
