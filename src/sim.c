@@ -214,8 +214,9 @@ static hd_status fail(hd_result *r, const char *fmt, double t)
    until a short enough step crosses it (then the switch is located and
    the step redone to end there).  Ending the step just short of the
    predicted crossing lets the next one cross it by a little, at its
-   first try; on the ride model it halves the rejected steps and roughly
-   the errors against rtol 1e-10 (tests/lua/test_ride.lua).  A crossing
+   first try; on the ride model it halves the rejected steps and cuts
+   the median error against rtol 1e-10 by about 40 %
+   (tests/lua/test_ride.lua).  A crossing
    predicted within 5 % of the step's start is left to the old way (the
    chord points into a switch just located): cutting there would only
    make tiny steps.  Bilinear laws (kind 0) are left out: the

@@ -71,9 +71,8 @@ for _, o in ipairs(M.OPTIONS) do M.OPTION[o.name] = o end
 
 -- A solver table {stepper =, rtol =, atol =, h0 =, hmax =, hfixed =,
 -- breakpoints =, dense =, max_steps =, channel_atol =, predict_switches =}
--- checked field by
--- field (a copy with only those fields); what names the caller in
--- messages.  Tolerances lie in (0, 1), steps are positive and finite.
+-- checked field by field (a copy with only those fields); what names the
+-- caller in messages.  Tolerances lie in (0, 1), steps are positive and finite.
 local SOLVER = { stepper = "stepper", rtol = "tolerance", atol = "tolerance", channel_atol = "tolerance", h0 = "step",
                  hmax = "step", hfixed = "step", breakpoints = "switch", dense = "switch", max_steps = "count",
                  predict_switches = "switch" }

@@ -265,25 +265,34 @@ do
     spec.solver.predict_switches = nil
     spec.solver.rtol, spec.solver.atol = 1e-10, 1e-13
     local ref = cases.run(spec, speeds, opts)
-    for _, way in ipairs({ "on", "off" }) do
+    -- every number the reference and both runs have (a NaN is left out)
+    local function compare(field, skip)
       for i = 1, #speeds do
-        local r, e = runs[way][i], ref[i]
-        assert(r.status == 0 and e.status == 0, r.message or e.message)
-        rhs[way], rejected[way] = rhs[way] + r.n_rhs, rejected[way] + r.n_rejected
-        for q, m in ipairs(e.metrics) do
-          for k, v in pairs(m) do table.insert(errs[way], rel(r.metrics[q][k], v)) end
-        end
-        for q, ch in ipairs(e.channels) do
-          for k, v in pairs(ch) do
-            if k ~= "jerk_exact" and r.channels[q][k] then table.insert(errs[way], rel(r.channels[q][k], v)) end
+        local on, off, e = runs.on[i], runs.off[i], ref[i]
+        for q, m in ipairs(e[field]) do
+          for k, v in pairs(m) do
+            local x, y = on[field][q][k], off[field][q][k]
+            if k ~= skip and x and y then
+              table.insert(errs.on, rel(x, v))
+              table.insert(errs.off, rel(y, v))
+            end
           end
         end
       end
     end
+    for i = 1, #speeds do
+      for _, way in ipairs({ "on", "off" }) do
+        local r = runs[way][i]
+        assert(r.status == 0 and ref[i].status == 0, r.message or ref[i].message)
+        rhs[way], rejected[way] = rhs[way] + r.n_rhs, rejected[way] + r.n_rejected
+      end
+    end
+    compare("metrics")
+    compare("channels", "jerk_exact")
   end
   local function pct(t, p) table.sort(t) return t[math.max(1, math.floor(p * #t + 0.5))] end
   local m_on, m_off, p_on, p_off = pct(errs.on, 0.5), pct(errs.off, 0.5), pct(errs.on, 0.99), pct(errs.off, 0.99)
-  T.ok(#errs.on == #errs.off and #errs.on > 300 and m_on < m_off and p_on < p_off, string.format(
+  T.ok(#errs.on > 300 and m_on < m_off and p_on < p_off, string.format(
     "steps ended short of a predicted switch are closer to rtol 1e-10 than steps tried across it (%d numbers: median %.2g against %.2g, 99th percentile %.2g against %.2g)",
     #errs.on, m_on, m_off, p_on, p_off))
   T.ok(rhs.on < 0.9 * rhs.off and rejected.on < 0.7 * rejected.off, string.format(
