@@ -71,19 +71,33 @@ int hd_model_contact_laws(const hd_model_type *type, const char **names)
   return n;
 }
 
+/* Whether the type has the variants, and so whether a mask is worth asking for. */
+static int has_variants(const hd_model_type *T)
+{
+  return T->rhs_bilinear_off != NULL && T->state_accel_bilinear_off != NULL && T->event_mask != NULL &&
+         T->event_kinds != NULL && T->n_event > 0;
+}
+
+int hd_model_bilinear_off_mask(const hd_model_type *T, const int *active)
+{
+  if (!has_variants(T))
+    return 0;
+  int off = 1;
+  for (int k = 0; k < T->n_event; k++)
+    off &= T->event_kinds[k] != 0 || !active[k];
+  return off;
+}
+
 int hd_model_bilinear_off(const hd_model *m)
 {
   const hd_model_type *T = m->type;
-  if (T->rhs_bilinear_off == NULL || T->state_accel_bilinear_off == NULL || T->event_mask == NULL ||
-      T->event_kinds == NULL || T->n_event <= 0)
+  if (!has_variants(T))
     return 0;
   int small[64], *active = T->n_event <= 64 ? small : malloc((size_t)T->n_event * sizeof *active);
   if (active == NULL)
     return 0; /* (the general functions: the same numbers) */
   T->event_mask(m->w, active);
-  int off = 1;
-  for (int k = 0; k < T->n_event; k++)
-    off &= T->event_kinds[k] != 0 || !active[k];
+  int off = hd_model_bilinear_off_mask(T, active);
   if (active != small)
     free(active);
   return off;

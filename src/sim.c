@@ -207,30 +207,28 @@ static hd_status fail(hd_result *r, const char *fmt, double t)
 
 /* Where a step from t of length h should end so as not to cross a
    one-sided law's switch (a contact, a stop, a contact damper's pull
-   limit: event kinds 1 and 2) that the chord of the last accepted step
-   (its switching functions gp at tp, g0 at t) puts inside it: 95 % of the
-   way to the earliest such crossing, t + h if none.  A trial across such
-   a switch meets the law's kink and is rejected, often several times,
-   until a short enough step crosses it (then the switch is located and
-   the step redone to end there).  Ending the step just short of the
-   predicted crossing lets the next one cross it by a little, at its
-   first try; on the ride model it halves the rejected steps and cuts
-   the median error against rtol 1e-10 by about 40 %
-   (tests/lua/test_ride.lua).  A crossing
-   predicted within 5 % of the step's start is left to the old way (the
-   chord points into a switch just located): cutting there would only
-   make tiny steps.  Bilinear laws (kind 0) are left out: the
-   thesis-faithful reproduction's steps are those it was checked with. */
+   limit: event kinds 1 and 2, where they are kinks: s->predict) that the
+   chord of the last accepted step (its switching functions gp at tp, g0
+   at t) puts inside it: 95 % of the way to the earliest such crossing,
+   t + h if none.  A trial across such a switch meets the law's kink and
+   is rejected, often several times, until a short enough step crosses it
+   (then the switch is located and the step redone to end there).  Ending
+   the step just short of the predicted crossing lets the next one cross
+   it by a little, at its first try; on the ride model it halves the
+   rejected steps and cuts the median error against rtol 1e-10 by about
+   40 % (tests/lua/test_ride.lua).  A crossing predicted within 5 % of the
+   step's start is left to the old way (the chord points into a switch
+   just located): cutting there would only make tiny steps.  Bilinear laws
+   (kind 0) are left out: the thesis-faithful reproduction's steps are
+   those it was checked with. */
 #define PREDICT_SHORT 0.95 /* of the way to the predicted crossing */
 static double predicted_switch(const sim_ctx *s, double t, double h)
 {
-  const int *kinds = s->m->type->event_kinds;
   double dt = t - s->tp, best = t + h;
   if (!(dt > 0.0))
     return best;
-  for (int k = 0; k < s->n_event; k++) {
-    if (kinds[k] == 0 || !s->active[k]) /* (a law that is no kink here: nothing to avoid) */
-      continue;
+  for (int i = 0; i < s->n_predict; i++) {
+    int k = s->predict[i];
     double g0 = s->g0[k], slope = (g0 - s->gp[k]) / dt;
     if (!(slope != 0.0) || (g0 >= 0.0) == (g0 + slope * h >= 0.0))
       continue;
@@ -269,7 +267,7 @@ static hd_status run_segment_step(sim_ctx *s, sampler *sp, gsl_odeiv2_step *step
     if (so->hmax > 0.0 && hh > so->hmax)
       hh = so->hmax;
     int last = 0, cut = 0;
-    if (s->have_gp && so->predict_switches && so->hfixed <= 0.0) {
+    if (s->have_gp && s->n_predict > 0 && so->predict_switches && so->hfixed <= 0.0) {
       double tc = predicted_switch(s, t, hh);
       if (tc < t + hh)
         hh = tc - t, cut = 1;
@@ -470,8 +468,8 @@ static hd_status result_arrays(hd_result *r, const hd_case *c, int n_model, int 
    derivatives (note_switch); the paths of the bisection and of the
    Illinois iterates (SIM_BISECTIONS (ne + 1) each), the switching
    functions at the last step's start (ne)), ints for the
-   channels' offsets, the active laws, the repeated inputs and the slope
-   inputs, and the per-input pointers (the segment's piece, the end of its
+   channels' offsets, the active laws, the repeated inputs, the slope
+   inputs and the laws predicted_switch watches, and the per-input pointers (the segment's piece, the end of its
    soft run, the piece read last; the track; the runs remembered). */
 static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int ne, int nc, int no)
 {
@@ -479,7 +477,7 @@ static hd_status workspace_blocks(hd_workspace *ws, int n, int nm, int ni, int n
   size_t nd = (size_t)(4 * ni + 12 * n + 8) + (size_t)(3 * ne + n + 1) + (size_t)nm + jsize + (size_t)(6 * n) +
               (size_t)(6 * nc) + (size_t)(no > 0 ? no : 1) + (size_t)(2 * nm + 4 * n + ne) +
               (size_t)2 * SIM_BISECTIONS * (size_t)(ne + 1) + (size_t)ne;
-  size_t nint = (size_t)(2 * nc + ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
+  size_t nint = (size_t)(2 * nc + 2 * ne + 4 * ni + 1), np = (size_t)(ni > 0 ? ni : 1);
   double *d = hd_grow(ws->dbl, &ws->dbl_cap, nd, sizeof *d);
   if (d == NULL)
     return HD_ENOMEM;
@@ -557,12 +555,6 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   }
   s->c = c;
   s->m = m;
-  /* the functions the case runs: without the bilinear selects where
-     every bilinear law is at ratio 1 (the same numbers, model.h) */
-  int bilinear_off = hd_model_bilinear_off(m);
-  s->rhs = bilinear_off ? T->rhs_bilinear_off : T->rhs;
-  s->state_accel = bilinear_off ? T->state_accel_bilinear_off : T->state_accel;
-  s->outputs = bilinear_off && T->outputs_bilinear_off != NULL ? T->outputs_bilinear_off : T->outputs;
   s->n_dof = T->n_dof;
   s->n_model = 2 * T->n_dof;
   s->n_input = T->n_input;
@@ -626,6 +618,7 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
   s->copy = s->live + ni;
   s->cs.same_signal = s->copy + 2 * ni;
   s->deriv = s->cs.same_signal + nc;
+  s->predict = s->deriv + ni;
   for (int k = 0; k < nc; k++) {
     const hd_channel *ck = &c->channels[k];
     s->cs.same_signal[k] = k;
@@ -638,16 +631,27 @@ hd_status hd_simulate_ws(const hd_case *c, hd_workspace *ws, hd_result *r)
       }
     }
   }
+  /* the functions the case runs: without the bilinear selects where
+     every bilinear law is at ratio 1 (the same numbers, model.h) */
+  int bilinear_off = 0;
+  s->n_predict = 0;
   if (ne > 0) {
     /* switching functions that are no kink here and count nothing (a
        bilinear law at beta = 1) are not evaluated at all */
     int any = 0;
     T->event_mask(m->w, s->active);
-    for (int k = 0; k < ne; k++)
+    for (int k = 0; k < ne; k++) {
       any |= s->active[k] || T->event_kinds[k] == 1;
+      if (T->event_kinds[k] != 0 && s->active[k]) /* (predicted_switch's laws) */
+        s->predict[s->n_predict++] = k;
+    }
     if (!any)
       s->n_event = 0;
+    bilinear_off = hd_model_bilinear_off_mask(T, s->active);
   }
+  s->rhs = bilinear_off ? T->rhs_bilinear_off : T->rhs;
+  s->state_accel = bilinear_off ? T->state_accel_bilinear_off : T->state_accel;
+  s->outputs = bilinear_off && T->outputs_bilinear_off != NULL ? T->outputs_bilinear_off : T->outputs;
   s->piece = ws->pieces;
   s->run_last = ws->pieces + (ni > 0 ? ni : 1);
   s->hint = s->run_last + (ni > 0 ? ni : 1);

@@ -78,6 +78,7 @@ typedef struct sim_ctx {
   double *g0, *g1, *gm;     /* at the step start, end, and a bisection point */
   double *gp, tp;           /* at the last accepted step's start tp (gp, have_gp: sim.c's predicted_switch) */
   int have_gp;
+  int *predict, n_predict;  /* the one-sided laws that are kinks here (kinds 1 and 2, active): predicted_switch's */
   double *yi;               /* scratch state for the bisection */
   double *path_t, *path_g;  /* the bisection's last path: its midpoints, the switching functions there
                                (SIM_BISECTIONS and SIM_BISECTIONS n_event) */

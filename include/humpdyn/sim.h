@@ -57,6 +57,8 @@ int hd_model_contact_laws(const hd_model_type *type, const char **names);
    for every kind-0 switching function), so they give the same numbers as
    rhs, state_accel and outputs, without the bilinear selects. */
 int hd_model_bilinear_off(const hd_model *m);
+/* The same rule for a mask event_mask gave (type->n_event entries). */
+int hd_model_bilinear_off_mask(const hd_model_type *type, const int *active);
 
 typedef enum hd_stepper {
   HD_RK2, HD_RK4, HD_RKF45, HD_RKCK, HD_RK8PD, HD_RK1IMP, HD_RK2IMP, HD_RK4IMP,
